@@ -1,0 +1,102 @@
+//! The time grid: the paper's step rule (§4.2) on segments that end where a
+//! vehicle enters or leaves the span, so no step straddles a jump of the
+//! window function Υ.
+//!
+//! Δt ≤ min{ (2π/ω_v)/8, (2π/ω_m)/8, τ_min/5, T_tr/50 } (EQUATIONS.md §6), with
+//! ω_m the highest exact modal frequency, and at most `analysis.max_step`.
+//! Each segment of length T_s takes ⌈T_s/Δt⌉ equal steps.
+
+use std::f64::consts::PI;
+
+use super::model::DynamicModel;
+use crate::model::Scenario;
+
+/// A run of equal steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Start time, s.
+    pub start: f64,
+    /// Step length, s.
+    pub step: f64,
+    /// Number of steps.
+    pub steps: usize,
+}
+
+/// The whole window as segments of equal steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeGrid {
+    /// The segments, in time order.
+    pub segments: Vec<Segment>,
+    /// The step the rule allows, s (each segment's step is at most this).
+    pub rule_step: f64,
+}
+
+/// The paper's step rule for a scenario (exact frequencies, all branches and
+/// vehicles), capped by `analysis.max_step`.
+pub fn rule_step(scenario: &Scenario, exact: &DynamicModel) -> f64 {
+    let mut dt = scenario.travel_time() / 50.0;
+    for v in exact.vehicles.iter().filter(|v| v.is_oscillator()) {
+        dt = dt.min(2.0 * PI / v.frequency / 8.0);
+    }
+    let w_m = exact.highest_frequency();
+    if w_m > 0.0 {
+        dt = dt.min(2.0 * PI / w_m / 8.0);
+    }
+    for b in &scenario.foundation.maxwell {
+        dt = dt.min(b.relaxation_time / 5.0);
+    }
+    if let Some(cap) = scenario.analysis.max_step {
+        dt = dt.min(cap);
+    }
+    dt
+}
+
+impl TimeGrid {
+    /// Segments of `[0, duration]` split at every entry and exit, with steps ≤ `dt`.
+    pub fn new(model: &DynamicModel, dt: f64) -> TimeGrid {
+        let duration = model.duration;
+        let mut breaks: Vec<f64> = vec![0.0, duration];
+        for v in &model.vehicles {
+            for t in [v.offset / model.speed, (v.offset + model.length()) / model.speed] {
+                if t > 0.0 && t < duration {
+                    breaks.push(t);
+                }
+            }
+        }
+        breaks.sort_by(f64::total_cmp);
+        breaks.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * duration.max(1.0));
+        let segments = breaks
+            .windows(2)
+            .map(|w| {
+                let len = w[1] - w[0];
+                let steps = ((len / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+                Segment {
+                    start: w[0],
+                    step: len / steps as f64,
+                    steps,
+                }
+            })
+            .collect();
+        TimeGrid {
+            segments,
+            rule_step: dt,
+        }
+    }
+
+    /// Steps the grid would take for `[0, duration]` and step `dt`, without building it
+    /// (for refusing runaway work before it starts).
+    pub fn count_steps(model: &DynamicModel, dt: f64) -> f64 {
+        let segments = 2 * model.vehicles.len() + 1;
+        (model.duration / dt).ceil() + segments as f64
+    }
+
+    /// Total number of steps.
+    pub fn steps(&self) -> usize {
+        self.segments.iter().map(|s| s.steps).sum()
+    }
+
+    /// The largest step used, s.
+    pub fn max_step(&self) -> f64 {
+        self.segments.iter().map(|s| s.step).fold(0.0, f64::max)
+    }
+}

@@ -1,0 +1,25 @@
+//! State-space assembly, the two integration schemes, and what a run records.
+//!
+//! [`DynamicModel`] holds the coupled system for one method (exact or MSE);
+//! [`TimeGrid`] is the paper's step rule on event-aligned segments;
+//! [`simulate`] steps a model with the paper's scheme ([`Scheme::Reference`])
+//! or the structured one ([`Scheme::Fast`]) and returns peaks and, when asked,
+//! histories; [`run_scenario`] does both methods on one grid.
+
+mod fast;
+mod grid;
+mod lu;
+mod model;
+pub mod phi;
+mod reference;
+mod response;
+mod run;
+mod stepper;
+
+pub use grid::{rule_step, Segment, TimeGrid};
+pub use model::{BranchRate, DynamicModel, Method, ModeParameters, VehicleModel};
+pub use response::{History, Peaks, VehicleSample, SPAN_POINTS};
+pub use run::{
+    plan_grid, run_scenario, simulate, Control, Methods, RunOptions, RunReport, RunResult,
+    RunSummary, ScenarioRun, Scheme, DEFAULT_MAX_STEPS,
+};

@@ -1,0 +1,195 @@
+//! What a run records: peaks accumulated while stepping (memory independent
+//! of the run's length) and, only when asked, time histories.
+
+use serde::{Deserialize, Serialize};
+
+use super::model::DynamicModel;
+use crate::error::{Error, Result};
+
+/// Points along the span where the beam's displacement peak is sought.
+pub const SPAN_POINTS: usize = 201;
+
+/// A displacement beyond this many spans, or an acceleration beyond this many
+/// g, is taken as a numerical explosion, not physics.
+const EXPLOSION_SPANS: f64 = 100.0;
+const EXPLOSION_G: f64 = 1e6;
+
+/// The state of one vehicle at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct VehicleSample {
+    /// x_k(t), m.
+    pub position: f64,
+    /// Υ_k: on the span.
+    pub in_contact: bool,
+    /// u(x_k(t), t) while in contact (0 otherwise), m.
+    pub contact_displacement: f64,
+    /// Absolute acceleration of the mass, m/s² (None for a moving force).
+    pub acceleration: Option<f64>,
+    /// Force the vehicle puts on the rail, k v + c v̇ (or m g), N (0 off the span).
+    pub contact_force: f64,
+}
+
+/// Peaks over the run (field names are the `run` JSON contract).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Peaks {
+    /// max |u(x, t)| over t and [`SPAN_POINTS`] points of the span, m.
+    pub beam_displacement_peak: f64,
+    /// max |u(x_k(t), t)| over t while in contact, over all vehicles, m.
+    pub contact_displacement_peak: f64,
+    /// max |u(L/2, t)|, m.
+    pub midspan_displacement_peak: f64,
+    /// max |absolute acceleration| of the vehicles' masses, m/s² (null with only moving forces).
+    pub oscillator_acceleration_peak: Option<f64>,
+}
+
+/// Time histories of the lead vehicle and the beam, one entry per step point.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct History {
+    /// t, s.
+    pub time: Vec<f64>,
+    /// x of the lead vehicle, m.
+    pub position: Vec<f64>,
+    /// u under the lead vehicle, m.
+    pub contact_displacement: Vec<f64>,
+    /// u(L/2), m.
+    pub midspan_displacement: Vec<f64>,
+    /// Absolute acceleration of the lead mass, m/s² (0 for a moving force).
+    pub acceleration: Vec<f64>,
+    /// Force of the lead vehicle on the rail, N.
+    pub contact_force: Vec<f64>,
+    /// Modal displacements q_1 … q_m at each point, flattened (row = time).
+    pub modal: Vec<f64>,
+    /// m, the length of each row of `modal`.
+    pub modes: usize,
+}
+
+impl History {
+    /// Number of recorded instants.
+    pub fn len(&self) -> usize {
+        self.time.len()
+    }
+    /// True when nothing was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.time.is_empty()
+    }
+    /// The modal displacements at instant `i`.
+    pub fn modal_at(&self, i: usize) -> &[f64] {
+        &self.modal[i * self.modes..(i + 1) * self.modes]
+    }
+}
+
+/// Accumulates peaks (and histories when asked) sample by sample.
+#[derive(Debug, Clone)]
+pub struct Recorder {
+    modes: usize,
+    /// φ_i at the span points, row-major (point × mode).
+    span_table: Vec<f64>,
+    midspan: Vec<f64>,
+    length: f64,
+    gravity: f64,
+    /// The peaks so far.
+    pub peaks: Peaks,
+    /// Histories, when asked for.
+    pub history: Option<History>,
+}
+
+impl Recorder {
+    /// A recorder for `model`; `history_capacity` instants are reserved when histories are kept.
+    pub fn new(model: &DynamicModel, history_capacity: Option<usize>) -> Recorder {
+        let m = model.basis.len();
+        let l = model.length();
+        let mut span_table = Vec::with_capacity(SPAN_POINTS * m);
+        for j in 0..SPAN_POINTS {
+            let x = l * j as f64 / (SPAN_POINTS - 1) as f64;
+            span_table.extend(model.basis.modes.iter().map(|md| md.shape.eval(x).phi));
+        }
+        let midspan = model
+            .basis
+            .modes
+            .iter()
+            .map(|md| md.shape.eval(0.5 * l).phi)
+            .collect();
+        let history = history_capacity.map(|n| History {
+            time: Vec::with_capacity(n),
+            position: Vec::with_capacity(n),
+            contact_displacement: Vec::with_capacity(n),
+            midspan_displacement: Vec::with_capacity(n),
+            acceleration: Vec::with_capacity(n),
+            contact_force: Vec::with_capacity(n),
+            modal: Vec::with_capacity(n * m),
+            modes: m,
+        });
+        let any_oscillator = model.vehicles.iter().any(|v| v.is_oscillator());
+        Recorder {
+            modes: m,
+            span_table,
+            midspan,
+            length: l,
+            gravity: model.gravity,
+            peaks: Peaks {
+                oscillator_acceleration_peak: any_oscillator.then_some(0.0),
+                ..Peaks::default()
+            },
+            history,
+        }
+    }
+
+    /// Record the instant `t` (end of step `step`) with modal displacements `q`.
+    pub fn record(&mut self, step: usize, t: f64, q: &[f64], vehicles: &[VehicleSample]) -> Result<()> {
+        let m = self.modes;
+        let mut beam_peak = 0.0f64;
+        for row in self.span_table.chunks_exact(m) {
+            let u: f64 = row.iter().zip(q).map(|(a, b)| a * b).sum();
+            beam_peak = beam_peak.max(u.abs());
+        }
+        let midspan: f64 = self.midspan.iter().zip(q).map(|(a, b)| a * b).sum();
+        if !(beam_peak.is_finite() && midspan.is_finite()) {
+            return Err(fault(step, t, "the beam displacement is not finite"));
+        }
+        if beam_peak > EXPLOSION_SPANS * self.length {
+            return Err(fault(
+                step,
+                t,
+                &format!("the beam displacement reached {beam_peak:.3e} m: the state is exploding"),
+            ));
+        }
+        let p = &mut self.peaks;
+        p.beam_displacement_peak = p.beam_displacement_peak.max(beam_peak);
+        p.midspan_displacement_peak = p.midspan_displacement_peak.max(midspan.abs());
+        for v in vehicles {
+            if v.in_contact {
+                p.contact_displacement_peak = p.contact_displacement_peak.max(v.contact_displacement.abs());
+            }
+            if let Some(a) = v.acceleration {
+                if !a.is_finite() || a.abs() > EXPLOSION_G * self.gravity {
+                    return Err(fault(
+                        step,
+                        t,
+                        &format!("the vehicle acceleration is {a:.3e} m/s²: the state is exploding"),
+                    ));
+                }
+                let peak = p.oscillator_acceleration_peak.get_or_insert(0.0);
+                *peak = peak.max(a.abs());
+            }
+        }
+        if let Some(h) = &mut self.history {
+            let lead = vehicles.first().copied().unwrap_or_default();
+            h.time.push(t);
+            h.position.push(lead.position);
+            h.contact_displacement.push(lead.contact_displacement);
+            h.midspan_displacement.push(midspan);
+            h.acceleration.push(lead.acceleration.unwrap_or(0.0));
+            h.contact_force.push(lead.contact_force);
+            h.modal.extend_from_slice(&q[..m]);
+        }
+        Ok(())
+    }
+}
+
+fn fault(step: usize, time: f64, what: &str) -> Error {
+    Error::Numerical {
+        step,
+        time,
+        what: what.to_string(),
+    }
+}

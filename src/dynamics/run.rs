@@ -1,0 +1,336 @@
+//! One run: a model stepped over its time grid by a scheme, with peaks (and
+//! histories when asked) recorded at every step point, cancellable, with
+//! progress, refused before it starts when it would be too long.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use super::fast::FastStepper;
+use super::grid::{rule_step, TimeGrid};
+use super::model::{DynamicModel, Method};
+use super::reference::ReferenceStepper;
+use super::response::{History, Peaks, Recorder, VehicleSample};
+use super::stepper::Stepper;
+use crate::error::{Error, Result};
+use crate::model::{PiGroups, Scales, Scenario};
+
+/// Default limit on the time steps of one run.
+pub const DEFAULT_MAX_STEPS: usize = 2_000_000;
+
+/// Which integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Scheme {
+    /// The paper's scheme on the dense state space (EQUATIONS.md §6).
+    Reference,
+    /// The structured exponential collocation scheme, O(m) a step.
+    #[default]
+    Fast,
+}
+
+impl Scheme {
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scheme::Reference => "reference",
+            Scheme::Fast => "fast",
+        }
+    }
+}
+
+/// How to run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// The integration scheme.
+    pub scheme: Scheme,
+    /// Keep time histories (memory grows with the run's length).
+    pub keep_history: bool,
+    /// Refuse runs needing more time steps than this.
+    pub max_steps: usize,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions {
+            scheme: Scheme::default(),
+            keep_history: false,
+            max_steps: DEFAULT_MAX_STEPS,
+        }
+    }
+}
+
+/// Cancellation and progress hooks for a run.
+#[derive(Clone, Copy, Default)]
+pub struct Control<'a> {
+    /// Set to stop the run; it then returns [`Error::Cancelled`].
+    pub cancel: Option<&'a AtomicBool>,
+    /// Called now and then with the fraction done, 0 … 1.
+    pub progress: Option<&'a (dyn Fn(f64) + Sync)>,
+}
+
+/// What one run of one method gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Exact or MSE.
+    pub method: Method,
+    /// The scheme used.
+    pub scheme: Scheme,
+    /// Peaks over the run.
+    pub peaks: Peaks,
+    /// Time steps taken.
+    pub steps: usize,
+    /// Largest step, s.
+    pub dt: f64,
+    /// Solver wall time, ms.
+    pub elapsed_ms: f64,
+    /// Time histories, when asked for.
+    pub history: Option<History>,
+}
+
+/// The time grid a scenario is run on: the paper's rule from the exact
+/// model (so exact and MSE share one grid), refused when beyond `max_steps`.
+pub fn plan_grid(scenario: &Scenario, exact: &DynamicModel, max_steps: usize) -> Result<TimeGrid> {
+    let dt = rule_step(scenario, exact);
+    let needed = TimeGrid::count_steps(exact, dt);
+    if needed > max_steps as f64 {
+        return Err(Error::Budget {
+            what: "time steps".into(),
+            needed: format!("{needed:.0} (window {:.4} s, step {dt:.3e} s)", exact.duration),
+            limit: max_steps.to_string(),
+            hint: "; raise it with --max-steps, or shorten the window, or use fewer modes".into(),
+        });
+    }
+    Ok(TimeGrid::new(exact, dt))
+}
+
+/// Step `model` over `grid` with the chosen scheme.
+pub fn simulate(
+    model: &DynamicModel,
+    grid: &TimeGrid,
+    options: &RunOptions,
+    control: Control<'_>,
+) -> Result<RunResult> {
+    let started = Instant::now();
+    let steps = grid.steps();
+    if steps > options.max_steps {
+        return Err(Error::Budget {
+            what: "time steps".into(),
+            needed: steps.to_string(),
+            limit: options.max_steps.to_string(),
+            hint: "; raise it with --max-steps".into(),
+        });
+    }
+    let mut stepper: Box<dyn Stepper + '_> = match options.scheme {
+        Scheme::Reference => Box::new(ReferenceStepper::new(model)),
+        Scheme::Fast => Box::new(FastStepper::new(model)),
+    };
+    let mut recorder = Recorder::new(model, options.keep_history.then_some(steps + 1));
+    let nv = model.vehicles.len();
+    let m = model.basis.len();
+    let mut q = vec![0.0; m];
+    let mut samples = vec![VehicleSample::default(); nv];
+    let mut contact = vec![false; nv];
+    let mut previous = vec![false; nv];
+
+    let first = grid.segments.first().expect("a grid has a segment");
+    for (k, c) in contact.iter_mut().enumerate() {
+        *c = model.in_contact(k, first.start + 0.5 * first.step);
+    }
+    stepper.sample(0.0, &contact, &mut q, &mut samples);
+    recorder.record(0, 0.0, &q, &samples)?;
+
+    let report_every = (steps / 200).max(1);
+    let mut done = 0usize;
+    for seg in &grid.segments {
+        previous.copy_from_slice(&contact);
+        for (k, c) in contact.iter_mut().enumerate() {
+            *c = model.in_contact(k, seg.start + 0.5 * seg.step);
+        }
+        if previous != contact {
+            stepper.change_contact(seg.start, &previous, &contact);
+        }
+        for n in 0..seg.steps {
+            let t = seg.start + n as f64 * seg.step;
+            if !stepper.step(t, seg.step, &contact) {
+                return Err(Error::Numerical {
+                    step: done + 1,
+                    time: t + seg.step,
+                    what: "the step's linear system is singular".into(),
+                });
+            }
+            done += 1;
+            let t_end = if n + 1 == seg.steps {
+                seg.start + seg.steps as f64 * seg.step
+            } else {
+                t + seg.step
+            };
+            stepper.sample(t_end, &contact, &mut q, &mut samples);
+            recorder.record(done, t_end, &q, &samples)?;
+            if done % report_every == 0 {
+                if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                    return Err(Error::Cancelled);
+                }
+                if let Some(p) = control.progress {
+                    p(done as f64 / steps as f64);
+                }
+            }
+        }
+    }
+    Ok(RunResult {
+        method: model.method,
+        scheme: options.scheme,
+        peaks: recorder.peaks,
+        steps,
+        dt: grid.max_step(),
+        elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
+        history: recorder.history,
+    })
+}
+
+/// The `run` JSON fields of one method (names are the contract).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunSummary {
+    /// max |u| over t and the span, m.
+    pub beam_displacement_peak: f64,
+    /// max |u(x_v(t), t)| while in contact, m.
+    pub contact_displacement_peak: f64,
+    /// max |u(L/2, t)|, m.
+    pub midspan_displacement_peak: f64,
+    /// max |absolute acceleration of the mass|, m/s² (null for moving forces only).
+    pub oscillator_acceleration_peak: Option<f64>,
+    /// Beam peak ÷ L0.
+    pub beam_displacement_peak_dimensionless: f64,
+    /// Acceleration peak ÷ g.
+    pub oscillator_acceleration_peak_dimensionless: Option<f64>,
+    /// Time steps.
+    pub steps: usize,
+    /// Largest time step, s.
+    pub dt: f64,
+    /// Solver wall time, ms.
+    pub elapsed_ms: f64,
+    /// Scheme used.
+    pub scheme: Scheme,
+}
+
+impl RunSummary {
+    /// The summary of a result, made dimensionless with the scenario's scales.
+    pub fn of(result: &RunResult, scales: &Scales, gravity: f64) -> RunSummary {
+        let p = &result.peaks;
+        RunSummary {
+            beam_displacement_peak: p.beam_displacement_peak,
+            contact_displacement_peak: p.contact_displacement_peak,
+            midspan_displacement_peak: p.midspan_displacement_peak,
+            oscillator_acceleration_peak: p.oscillator_acceleration_peak,
+            beam_displacement_peak_dimensionless: p.beam_displacement_peak / scales.length,
+            oscillator_acceleration_peak_dimensionless: p.oscillator_acceleration_peak.map(|a| a / gravity),
+            steps: result.steps,
+            dt: result.dt,
+            elapsed_ms: result.elapsed_ms,
+            scheme: result.scheme,
+        }
+    }
+}
+
+/// Which methods to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Methods {
+    /// The paper's method only.
+    Exact,
+    /// MSE only.
+    Mse,
+    /// Both, on one time grid.
+    #[default]
+    Both,
+}
+
+impl Methods {
+    /// The methods in order.
+    pub fn list(self) -> &'static [Method] {
+        match self {
+            Methods::Exact => &[Method::Exact],
+            Methods::Mse => &[Method::Mse],
+            Methods::Both => &[Method::Exact, Method::Mse],
+        }
+    }
+}
+
+/// The `run` JSON document.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunReport {
+    /// Π1 … Π9 of the scenario.
+    pub pi: PiGroups,
+    /// The paper's method.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact: Option<RunSummary>,
+    /// The MSE approximation.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mse: Option<RunSummary>,
+}
+
+/// Full results of running a scenario: the report and the raw results.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioRun {
+    /// The JSON-ready summary.
+    pub report: RunReport,
+    /// Exact result, if run.
+    pub exact: Option<RunResult>,
+    /// MSE result, if run.
+    pub mse: Option<RunResult>,
+}
+
+/// Run a validated scenario with the chosen methods on one shared grid.
+pub fn run_scenario(
+    scenario: &Scenario,
+    methods: Methods,
+    options: &RunOptions,
+    control: Control<'_>,
+) -> Result<ScenarioRun> {
+    scenario.validate()?;
+    let exact_model = DynamicModel::new(scenario, Method::Exact);
+    let grid = plan_grid(scenario, &exact_model, options.max_steps)?;
+    let scales = Scales::of(scenario);
+    let g = scenario.analysis.gravity;
+    let count = methods.list().len() as f64;
+    let mut out = ScenarioRun {
+        report: RunReport {
+            pi: PiGroups::of(scenario),
+            exact: None,
+            mse: None,
+        },
+        exact: None,
+        mse: None,
+    };
+    for (idx, &method) in methods.list().iter().enumerate() {
+        let model = match method {
+            Method::Exact => exact_model.clone(),
+            Method::Mse => DynamicModel::with_basis(scenario, Method::Mse, exact_model.basis.clone()),
+        };
+        let scaled = |f: f64| (idx as f64 + f) / count;
+        let progress_fn = control.progress;
+        let wrapped = move |f: f64| {
+            if let Some(p) = progress_fn {
+                p(scaled(f));
+            }
+        };
+        let sub = Control {
+            cancel: control.cancel,
+            progress: Some(&wrapped),
+        };
+        let result = simulate(&model, &grid, options, sub)?;
+        let summary = RunSummary::of(&result, &scales, g);
+        match method {
+            Method::Exact => {
+                out.report.exact = Some(summary);
+                out.exact = Some(result);
+            }
+            Method::Mse => {
+                out.report.mse = Some(summary);
+                out.mse = Some(result);
+            }
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,19 @@
+//! The interface both integration schemes implement, so one driver loop
+//! (grid, cancel, progress, recording) serves them.
+
+use super::response::VehicleSample;
+
+/// One integration scheme, holding its state between steps.
+pub trait Stepper {
+    /// Advance one step of length `h` from `t`; `contact[k]` is Υ_k on the
+    /// step's open interval. Returns false when a linear solve fails.
+    fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool;
+
+    /// The window function changes at `t` from `before` to `after`: keep the
+    /// relative displacement and velocity of each vehicle continuous.
+    fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]);
+
+    /// Modal displacements and vehicle samples at the current time `t`
+    /// (the end of the last step), with the last step's contact flags.
+    fn sample(&self, t: f64, contact: &[bool], q: &mut [f64], vehicles: &mut [VehicleSample]);
+}

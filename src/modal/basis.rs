@@ -1,0 +1,103 @@
+//! The modes of the beam-foundation continuum (paper Eqs. 5–6, EQUATIONS.md §3):
+//! mass-normalised shapes ρ_bA_b ∫ φ_i φ_k dx = δ_ik, eigenvalues
+//! α_i = E_bJ_b γ_i⁴ / (ρ_bA_b L⁴) and frequencies ω_i = sqrt(α_i + K0/(ρ_bA_b)).
+
+use super::quadrature::integrate;
+use super::shape::{ModeShape, ShapeValues};
+use crate::model::{Boundary, Scenario};
+
+/// One mode of the continuum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// 1-based index.
+    pub index: usize,
+    /// γ_i = β_i L.
+    pub gamma: f64,
+    /// α_i = E_bJ_b γ_i⁴ / (ρ_bA_b L⁴), 1/s².
+    pub alpha: f64,
+    /// ω_i = sqrt(α_i + K0/ρ_bA_b), rad/s.
+    pub omega: f64,
+    /// The mass-normalised shape.
+    pub shape: ModeShape,
+}
+
+/// The first m modes of a beam on its foundation's static spring.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalBasis {
+    /// End conditions.
+    pub boundary: Boundary,
+    /// Span, m.
+    pub length: f64,
+    /// ρ_bA_b, kg/m.
+    pub mass_per_length: f64,
+    /// The modes, lowest first.
+    pub modes: Vec<Mode>,
+}
+
+impl ModalBasis {
+    /// The scenario's boundary, span, section and modes count.
+    pub fn of(scenario: &Scenario) -> ModalBasis {
+        Self::new(scenario, scenario.beam.boundary, scenario.analysis.modes)
+    }
+
+    /// The first `count` modes of the scenario's beam with another boundary.
+    pub fn new(scenario: &Scenario, boundary: Boundary, count: usize) -> ModalBasis {
+        let beam = &scenario.beam;
+        let rho_a = beam.mass_per_length();
+        let ej = beam.flexural_stiffness();
+        let l = beam.length;
+        let static_shift = scenario.foundation.equilibrium_modulus / rho_a;
+        let modes = (1..=count)
+            .map(|index| {
+                let mut shape = ModeShape::new(boundary, index, l);
+                shape.amplitude = 1.0 / (rho_a * norm_squared(&shape)).sqrt();
+                let alpha = ej / rho_a * (shape.gamma / l).powi(4);
+                Mode {
+                    index,
+                    gamma: shape.gamma,
+                    alpha,
+                    omega: (alpha + static_shift).sqrt(),
+                    shape,
+                }
+            })
+            .collect();
+        ModalBasis {
+            boundary,
+            length: l,
+            mass_per_length: rho_a,
+            modes,
+        }
+    }
+
+    /// Number of modes.
+    pub fn len(&self) -> usize {
+        self.modes.len()
+    }
+
+    /// True when there are no modes.
+    pub fn is_empty(&self) -> bool {
+        self.modes.is_empty()
+    }
+
+    /// φ_i, φ′_i, φ″_i of every mode at `x`, written into `out` (len ≥ m).
+    pub fn eval_into(&self, x: f64, out: &mut [ShapeValues]) {
+        for (o, m) in out.iter_mut().zip(&self.modes) {
+            *o = m.shape.eval(x);
+        }
+    }
+
+    /// u(x) = Σ φ_i(x) q_i for modal displacements `q`.
+    pub fn displacement(&self, x: f64, q: &[f64]) -> f64 {
+        self.modes
+            .iter()
+            .zip(q)
+            .map(|(m, qi)| m.shape.eval(x).phi * qi)
+            .sum()
+    }
+}
+
+/// ∫_0^L φ² dx of an unnormalised shape (Gauss-Legendre, panels ∝ mode number).
+fn norm_squared(shape: &ModeShape) -> f64 {
+    let panels = 8 + 2 * (shape.gamma / std::f64::consts::PI).ceil() as usize;
+    integrate(|x| shape.eval(x).phi.powi(2), 0.0, shape.length, panels)
+}

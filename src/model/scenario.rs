@@ -1,0 +1,312 @@
+//! What the user describes: a beam on a foundation, the vehicles crossing it,
+//! and the analysis options. Plain data (serde), SI units, the TOML schema of
+//! the presets. Defaults live here and nowhere else.
+
+use serde::{Deserialize, Serialize};
+
+/// Gravity used when a scenario does not say, m/s².
+pub const DEFAULT_GRAVITY: f64 = 9.81;
+/// Modes retained when a scenario does not say (the paper's converged value).
+pub const DEFAULT_MODES: usize = 12;
+
+/// A complete problem: beam, foundation, vehicles, transit and analysis.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short identifier (the preset name).
+    pub name: String,
+    /// One line saying what the case is.
+    #[serde(default)]
+    pub description: String,
+    /// The rail.
+    pub beam: Beam,
+    /// The viscoelastic bed under it.
+    pub foundation: Foundation,
+    /// The lead vehicle, at x = 0 when t = 0.
+    pub oscillator: Vehicle,
+    /// Further vehicles, each a start offset behind the entry at t = 0.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub trailing: Vec<TrailingVehicle>,
+    /// How the vehicles move.
+    pub transit: Transit,
+    /// Numerical options.
+    #[serde(default)]
+    pub analysis: Analysis,
+}
+
+/// An Euler-Bernoulli beam of uniform section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Beam {
+    /// ρ_b, kg/m³.
+    pub density: f64,
+    /// E_b, Pa.
+    pub youngs_modulus: f64,
+    /// A_b, m².
+    pub area: f64,
+    /// J_b, m⁴.
+    pub second_moment: f64,
+    /// L_b, m.
+    pub length: f64,
+    /// ζ_b, the same in every mode (Π2).
+    #[serde(default)]
+    pub damping_ratio: f64,
+    /// End conditions.
+    pub boundary: Boundary,
+}
+
+impl Beam {
+    /// ρ_b A_b, kg/m.
+    pub fn mass_per_length(&self) -> f64 {
+        self.density * self.area
+    }
+    /// E_b J_b, N m².
+    pub fn flexural_stiffness(&self) -> f64 {
+        self.youngs_modulus * self.second_moment
+    }
+}
+
+/// End conditions of the beam (left end first).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Boundary {
+    /// Pinned at both ends.
+    SimplySupported,
+    /// Clamped at both ends.
+    ClampedClamped,
+    /// Clamped at x = 0, free at x = L (cantilever).
+    ClampedFree,
+    /// Clamped at x = 0, pinned at x = L.
+    ClampedPinned,
+    /// Free at both ends (two rigid-body modes first).
+    FreeFree,
+}
+
+impl Boundary {
+    /// Every boundary, in the order shown to users.
+    pub const ALL: [Boundary; 5] = [
+        Boundary::SimplySupported,
+        Boundary::ClampedClamped,
+        Boundary::ClampedFree,
+        Boundary::ClampedPinned,
+        Boundary::FreeFree,
+    ];
+
+    /// The name used in presets and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Boundary::SimplySupported => "simply-supported",
+            Boundary::ClampedClamped => "clamped-clamped",
+            Boundary::ClampedFree => "clamped-free",
+            Boundary::ClampedPinned => "clamped-pinned",
+            Boundary::FreeFree => "free-free",
+        }
+    }
+
+    /// The paper's abbreviation (SS, CC, …).
+    pub fn short(self) -> &'static str {
+        match self {
+            Boundary::SimplySupported => "SS",
+            Boundary::ClampedClamped => "CC",
+            Boundary::ClampedFree => "CF",
+            Boundary::ClampedPinned => "CP",
+            Boundary::FreeFree => "FF",
+        }
+    }
+
+    /// Parse a preset name (`simply-supported`) or abbreviation (`SS`).
+    pub fn parse(text: &str) -> Option<Boundary> {
+        Boundary::ALL
+            .into_iter()
+            .find(|b| b.name() == text || b.short().eq_ignore_ascii_case(text))
+    }
+
+    /// The names accepted by [`Boundary::parse`], for error messages.
+    pub fn allowed() -> String {
+        let names: Vec<&str> = Boundary::ALL.iter().map(|b| b.name()).collect();
+        format!("one of {}", names.join(", "))
+    }
+}
+
+/// A generalised Maxwell foundation: an elastic spring K0 in parallel with
+/// Maxwell branches (K_k, τ_k). One branch is the paper's Standard Linear Solid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Foundation {
+    /// K_0 = K_f(0), the equilibrium (static) modulus, N/m².
+    pub equilibrium_modulus: f64,
+    /// The Maxwell branches; none makes the foundation purely elastic (Winkler).
+    #[serde(default)]
+    pub maxwell: Vec<MaxwellBranch>,
+}
+
+/// A spring K_k in series with a dashpot C_k = K_k τ_k.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaxwellBranch {
+    /// K_k, N/m².
+    pub stiffness: f64,
+    /// τ_k = C_k / K_k, s.
+    pub relaxation_time: f64,
+}
+
+/// What a vehicle is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum VehicleKind {
+    /// A mass on a spring and dashpot (the paper's moving oscillator).
+    #[default]
+    Oscillator,
+    /// A constant force m·g, no dynamics of its own (the "moving force" problem).
+    Force,
+}
+
+impl VehicleKind {
+    /// The name used in presets.
+    pub fn name(self) -> &'static str {
+        match self {
+            VehicleKind::Oscillator => "oscillator",
+            VehicleKind::Force => "force",
+        }
+    }
+}
+
+/// A single-degree-of-freedom vehicle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Oscillator (default) or constant moving force.
+    #[serde(default, skip_serializing_if = "is_default_kind")]
+    pub kind: VehicleKind,
+    /// m_v, kg (for a force, the force is m_v·g).
+    pub mass: f64,
+    /// ω_v = sqrt(k_v/m_v), rad/s (ignored for a force).
+    pub frequency: f64,
+    /// ζ_v = c_v/(2 ω_v m_v) (ignored for a force).
+    #[serde(default)]
+    pub damping_ratio: f64,
+}
+
+fn is_default_kind(kind: &VehicleKind) -> bool {
+    *kind == VehicleKind::default()
+}
+
+impl Vehicle {
+    /// k_v = m_v ω_v², N/m.
+    pub fn stiffness(&self) -> f64 {
+        self.mass * self.frequency * self.frequency
+    }
+    /// c_v = 2 ζ_v ω_v m_v, N s/m.
+    pub fn damping(&self) -> f64 {
+        2.0 * self.damping_ratio * self.frequency * self.mass
+    }
+}
+
+/// A vehicle that follows the lead one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrailingVehicle {
+    /// Distance behind the entry point (x = 0) at t = 0, m.
+    pub offset: f64,
+    /// Oscillator (default) or constant moving force.
+    #[serde(default, skip_serializing_if = "is_default_kind")]
+    pub kind: VehicleKind,
+    /// m_v, kg.
+    pub mass: f64,
+    /// ω_v, rad/s.
+    pub frequency: f64,
+    /// ζ_v.
+    #[serde(default)]
+    pub damping_ratio: f64,
+}
+
+impl TrailingVehicle {
+    /// The vehicle without its offset.
+    pub fn vehicle(&self) -> Vehicle {
+        Vehicle {
+            kind: self.kind,
+            mass: self.mass,
+            frequency: self.frequency,
+            damping_ratio: self.damping_ratio,
+        }
+    }
+}
+
+/// Constant-speed transit from x = 0 at t = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transit {
+    /// ẋ_v, m/s.
+    pub speed: f64,
+}
+
+/// Numerical options.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Analysis {
+    /// Number of beam modes m.
+    #[serde(default = "default_modes")]
+    pub modes: usize,
+    /// g, m/s².
+    #[serde(default = "default_gravity")]
+    pub gravity: f64,
+    /// Free vibration simulated after the last vehicle leaves, s.
+    #[serde(default)]
+    pub tail: f64,
+    /// Upper bound on the time step, s; the paper's step rule applies alone when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_step: Option<f64>,
+}
+
+fn default_modes() -> usize {
+    DEFAULT_MODES
+}
+fn default_gravity() -> f64 {
+    DEFAULT_GRAVITY
+}
+
+impl Default for Analysis {
+    fn default() -> Self {
+        Analysis {
+            modes: DEFAULT_MODES,
+            gravity: DEFAULT_GRAVITY,
+            tail: 0.0,
+            max_step: None,
+        }
+    }
+}
+
+/// A vehicle with its position law x_k(t) = speed·t − offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlacedVehicle {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Distance behind x = 0 at t = 0, m.
+    pub offset: f64,
+}
+
+impl Scenario {
+    /// Travel time of one vehicle over the span, T_tr = L_b / ẋ_v, s.
+    pub fn travel_time(&self) -> f64 {
+        self.beam.length / self.transit.speed
+    }
+
+    /// Every vehicle with its offset, the lead one first.
+    pub fn vehicles(&self) -> Vec<PlacedVehicle> {
+        std::iter::once(PlacedVehicle {
+            vehicle: self.oscillator,
+            offset: 0.0,
+        })
+        .chain(self.trailing.iter().map(|t| PlacedVehicle {
+            vehicle: t.vehicle(),
+            offset: t.offset,
+        }))
+        .collect()
+    }
+
+    /// End of the simulated window: the last vehicle leaves, then the tail, s.
+    pub fn duration(&self) -> f64 {
+        let last_offset = self.trailing.iter().map(|t| t.offset).fold(0.0, f64::max);
+        (self.beam.length + last_offset) / self.transit.speed + self.analysis.tail
+    }
+}

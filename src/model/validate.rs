@@ -1,0 +1,129 @@
+//! Checks that a scenario describes something the method can solve: every
+//! number finite, positive where the physics needs it, counts within limits.
+
+use super::scenario::{Scenario, Vehicle, VehicleKind};
+use crate::error::{Error, Result};
+
+/// Largest number of modes accepted (the dense reference scheme is O((3m)³) a step).
+pub const MAX_MODES: usize = 200;
+/// Largest number of vehicles accepted.
+pub const MAX_VEHICLES: usize = 32;
+/// Largest number of Maxwell branches accepted.
+pub const MAX_BRANCHES: usize = 8;
+
+fn finite(field: &str, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::invalid(field, v, "a finite number"))
+    }
+}
+
+fn positive(field: &str, v: f64) -> Result<()> {
+    if finite(field, v)? > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(field, v, "a number > 0"))
+    }
+}
+
+fn non_negative(field: &str, v: f64) -> Result<()> {
+    if finite(field, v)? >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(field, v, "a number ≥ 0"))
+    }
+}
+
+fn ratio(field: &str, v: f64) -> Result<()> {
+    if (0.0..1.0).contains(&finite(field, v)?) {
+        Ok(())
+    } else {
+        Err(Error::invalid(field, v, "a damping ratio in [0, 1)"))
+    }
+}
+
+fn vehicle(prefix: &str, v: &Vehicle) -> Result<()> {
+    positive(&format!("{prefix}.mass"), v.mass)?;
+    if v.kind == VehicleKind::Oscillator {
+        positive(&format!("{prefix}.frequency"), v.frequency)?;
+        non_negative(&format!("{prefix}.damping_ratio"), v.damping_ratio)?;
+        if v.damping_ratio > 10.0 {
+            return Err(Error::invalid(
+                format!("{prefix}.damping_ratio"),
+                v.damping_ratio,
+                "a damping ratio in [0, 10]",
+            ));
+        }
+    } else {
+        finite(&format!("{prefix}.frequency"), v.frequency)?;
+        finite(&format!("{prefix}.damping_ratio"), v.damping_ratio)?;
+    }
+    Ok(())
+}
+
+impl Scenario {
+    /// Refuse anything the method cannot solve, naming the field, the value
+    /// and what is allowed.
+    pub fn validate(&self) -> Result<()> {
+        let b = &self.beam;
+        positive("beam.density", b.density)?;
+        positive("beam.youngs_modulus", b.youngs_modulus)?;
+        positive("beam.area", b.area)?;
+        positive("beam.second_moment", b.second_moment)?;
+        positive("beam.length", b.length)?;
+        ratio("beam.damping_ratio", b.damping_ratio)?;
+
+        non_negative(
+            "foundation.equilibrium_modulus",
+            self.foundation.equilibrium_modulus,
+        )?;
+        if self.foundation.maxwell.len() > MAX_BRANCHES {
+            return Err(Error::invalid(
+                "foundation.maxwell",
+                format!("{} branches", self.foundation.maxwell.len()),
+                format!("at most {MAX_BRANCHES} branches"),
+            ));
+        }
+        for (k, br) in self.foundation.maxwell.iter().enumerate() {
+            positive(&format!("foundation.maxwell[{k}].stiffness"), br.stiffness)?;
+            positive(
+                &format!("foundation.maxwell[{k}].relaxation_time"),
+                br.relaxation_time,
+            )?;
+        }
+
+        vehicle("oscillator", &self.oscillator)?;
+        if self.trailing.len() + 1 > MAX_VEHICLES {
+            return Err(Error::invalid(
+                "trailing",
+                format!("{} vehicles", self.trailing.len()),
+                format!("at most {} trailing vehicles", MAX_VEHICLES - 1),
+            ));
+        }
+        for (k, t) in self.trailing.iter().enumerate() {
+            non_negative(&format!("trailing[{k}].offset"), t.offset)?;
+            vehicle(&format!("trailing[{k}]"), &t.vehicle())?;
+        }
+
+        positive("transit.speed", self.transit.speed)?;
+
+        let a = &self.analysis;
+        if a.modes == 0 || a.modes > MAX_MODES {
+            return Err(Error::invalid(
+                "analysis.modes",
+                a.modes,
+                format!("a whole number from 1 to {MAX_MODES}"),
+            ));
+        }
+        positive("analysis.gravity", a.gravity)?;
+        non_negative("analysis.tail", a.tail)?;
+        if let Some(h) = a.max_step {
+            positive("analysis.max_step", h)?;
+        }
+        if self.name.trim().is_empty() {
+            return Err(Error::invalid("name", "\"\"", "a non-empty name"));
+        }
+        Ok(())
+    }
+}
