@@ -27,6 +27,8 @@ pub mod dynamics;
 pub mod error;
 pub mod modal;
 pub mod model;
+pub mod study;
+pub mod tui;
 
 pub use dynamics::{
     run_scenario, simulate, Control, DynamicModel, Method, Methods, RunOptions, RunReport,

@@ -1,0 +1,247 @@
+//! Parameter sweeps: any `--set` key or Π group over a linear or logarithmic
+//! range, each point a full run (peaks) or a mode table (modes), points run in
+//! parallel.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::{plan_grid, run_scenario, Control, DynamicModel, Method, Methods, RunOptions, RunSummary};
+use crate::error::{Error, Result};
+use crate::modal::{mode_table, ModalBasis, ModeRow};
+use crate::model::set::{apply_key, get_number};
+use crate::model::Scenario;
+
+/// Most points a sweep may have.
+pub const MAX_POINTS: usize = 10_000;
+/// Default limit on the time steps of a whole sweep (all points, all methods).
+pub const DEFAULT_MAX_SWEEP_STEPS: usize = 50_000_000;
+
+/// What to sweep and over which values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SweepSpec {
+    /// A `--set` key or `pi1` … `pi9`.
+    pub param: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of points (≥ 1; 1 gives `from` alone).
+    pub points: usize,
+    /// Logarithmic spacing (both ends > 0).
+    pub log: bool,
+}
+
+impl SweepSpec {
+    /// The swept values, refusing an empty, non-finite or non-positive-log range.
+    pub fn values(&self) -> Result<Vec<f64>> {
+        for (name, v) in [("--from", self.from), ("--to", self.to)] {
+            if !v.is_finite() {
+                return Err(Error::invalid(name, v, "a finite number"));
+            }
+        }
+        if self.points == 0 || self.points > MAX_POINTS {
+            return Err(Error::invalid(
+                "--points",
+                self.points,
+                format!("a whole number from 1 to {MAX_POINTS}"),
+            ));
+        }
+        if self.log && (self.from <= 0.0 || self.to <= 0.0) {
+            return Err(Error::invalid(
+                if self.from <= 0.0 { "--from" } else { "--to" },
+                if self.from <= 0.0 { self.from } else { self.to },
+                "a number > 0 with --log",
+            ));
+        }
+        let n = self.points;
+        Ok((0..n)
+            .map(|i| {
+                let f = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
+                if self.log {
+                    (self.from.ln() + f * (self.to.ln() - self.from.ln())).exp()
+                } else {
+                    self.from + f * (self.to - self.from)
+                }
+            })
+            .collect())
+    }
+}
+
+/// Set a numeric key (a `--set` path or a Π group) to `value`.
+pub fn set_number(scenario: &mut Scenario, key: &str, value: f64) -> Result<()> {
+    let text = if key == "analysis.modes" {
+        if value < 0.5 {
+            return Err(Error::invalid(key, value, "a whole number ≥ 1"));
+        }
+        format!("{}", value.round() as usize)
+    } else {
+        format!("{value:?}")
+    };
+    apply_key(scenario, key, &text)
+}
+
+/// One point of a peaks sweep (`sweep` JSON contract).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PeakPoint {
+    /// The swept value.
+    pub value: f64,
+    /// Exact run fields.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exact: Option<RunSummary>,
+    /// MSE run fields.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mse: Option<RunSummary>,
+}
+
+/// A peaks sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PeakSweep {
+    /// The swept key.
+    pub param: String,
+    /// The points in order.
+    pub points: Vec<PeakPoint>,
+}
+
+/// One point of a modes sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModePoint {
+    /// The swept value.
+    pub value: f64,
+    /// The mode table at that value.
+    pub modes: Vec<ModeRow>,
+}
+
+/// A modes sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeSweep {
+    /// The swept key.
+    pub param: String,
+    /// The points in order.
+    pub points: Vec<ModePoint>,
+}
+
+/// Progress and cancellation for a sweep.
+#[derive(Clone, Copy, Default)]
+pub struct SweepControl<'a> {
+    /// Set to stop the sweep.
+    pub cancel: Option<&'a AtomicBool>,
+    /// Called with (points done, points in all) as points finish.
+    pub progress: Option<&'a (dyn Fn(usize, usize) + Sync)>,
+}
+
+/// The scenarios of a sweep, each validated, with the key applied by `apply`.
+pub fn scenarios_for(
+    base: &Scenario,
+    values: &[f64],
+    apply: &(dyn Fn(&mut Scenario, f64) -> Result<()> + Sync),
+) -> Result<Vec<Scenario>> {
+    values
+        .iter()
+        .map(|&v| {
+            let mut s = base.clone();
+            apply(&mut s, v)?;
+            s.validate()?;
+            Ok(s)
+        })
+        .collect()
+}
+
+/// Refuse a sweep whose points together need more than `max_total` steps.
+fn check_sweep_budget(scenarios: &[Scenario], methods: Methods, options: &RunOptions, max_total: usize) -> Result<()> {
+    let mut total = 0usize;
+    for s in scenarios {
+        let model = DynamicModel::new(s, Method::Exact);
+        total += plan_grid(s, &model, options.max_steps)?.steps() * methods.list().len();
+    }
+    if total > max_total {
+        return Err(Error::Budget {
+            what: "sweep time steps".into(),
+            needed: total.to_string(),
+            limit: max_total.to_string(),
+            hint: "; use fewer points or modes, or raise --max-steps".into(),
+        });
+    }
+    Ok(())
+}
+
+/// Run every scenario (in parallel) and collect the peaks.
+pub fn run_points(
+    scenarios: &[Scenario],
+    values: &[f64],
+    methods: Methods,
+    options: &RunOptions,
+    max_total_steps: usize,
+    control: SweepControl<'_>,
+) -> Result<Vec<PeakPoint>> {
+    check_sweep_budget(scenarios, methods, options, max_total_steps)?;
+    let done = AtomicUsize::new(0);
+    let total = scenarios.len();
+    scenarios
+        .par_iter()
+        .zip(values.par_iter())
+        .map(|(s, &value)| {
+            if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+            let run = run_scenario(
+                s,
+                methods,
+                options,
+                Control {
+                    cancel: control.cancel,
+                    progress: None,
+                },
+            )?;
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = control.progress {
+                p(n, total);
+            }
+            Ok(PeakPoint {
+                value,
+                exact: run.report.exact,
+                mse: run.report.mse,
+            })
+        })
+        .collect()
+}
+
+/// Sweep `spec.param` and run each point.
+pub fn sweep_peaks(
+    base: &Scenario,
+    spec: &SweepSpec,
+    methods: Methods,
+    options: &RunOptions,
+    max_total_steps: usize,
+    control: SweepControl<'_>,
+) -> Result<PeakSweep> {
+    get_number(base, &spec.param)?;
+    let values = spec.values()?;
+    let key = spec.param.clone();
+    let scenarios = scenarios_for(base, &values, &|s, v| set_number(s, &key, v))?;
+    Ok(PeakSweep {
+        param: spec.param.clone(),
+        points: run_points(&scenarios, &values, methods, options, max_total_steps, control)?,
+    })
+}
+
+/// Sweep `spec.param` and tabulate the modes at each point.
+pub fn sweep_modes(base: &Scenario, spec: &SweepSpec) -> Result<ModeSweep> {
+    get_number(base, &spec.param)?;
+    let values = spec.values()?;
+    let key = spec.param.clone();
+    let scenarios = scenarios_for(base, &values, &|s, v| set_number(s, &key, v))?;
+    let points = scenarios
+        .par_iter()
+        .zip(values.par_iter())
+        .map(|(s, &value)| ModePoint {
+            value,
+            modes: mode_table(s, &ModalBasis::of(s)),
+        })
+        .collect();
+    Ok(ModeSweep {
+        param: spec.param.clone(),
+        points,
+    })
+}
