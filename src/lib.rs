@@ -23,6 +23,7 @@
 //! assert!(mse.beam_displacement_peak < exact.beam_displacement_peak);
 //! ```
 
+pub mod cli;
 pub mod dynamics;
 pub mod error;
 pub mod modal;

@@ -194,7 +194,7 @@ fn slopes_and_curvatures_match_central_differences() {
                 );
             }
         }
-        eprintln!("{boundary:?}: worst relative FD mismatch (φ′, φ″ from φ′, φ″ from φ) = {worst:.2e?}");
+        eprintln!("{boundary:?}: worst relative FD mismatch (φ′, φ″ from φ′, φ″ from φ) = {:.2e} {:.2e} {:.2e}", worst[0], worst[1], worst[2]);
     }
 }
 

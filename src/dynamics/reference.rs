@@ -115,10 +115,6 @@ impl<'a> ReferenceStepper<'a> {
         }
     }
 
-    /// Size of the state (3m + 2 for one oscillator and one branch).
-    pub fn state_size(&self) -> usize {
-        self.n
-    }
 
     /// D̃(t) and f̃(t) (scaled) with the window flags `contact`.
     fn assemble(

@@ -1,0 +1,285 @@
+//! The command line (the headless contract of DESIGN.md): clap definitions only.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::dynamics::{Methods, Scheme, DEFAULT_MAX_STEPS};
+use crate::model::preset::DEFAULT_PRESET;
+use crate::study::DEFAULT_MAX_SWEEP_STEPS;
+
+/// Rail on a viscoelastic foundation crossed by a moving oscillator: the
+/// Muscolino-Palmeri state-space method beside the MSE approximation.
+/// Without a subcommand, opens the terminal UI on uic60-soft.
+#[derive(Debug, Parser)]
+#[command(name = "railvib", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do (the TUI when absent).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Open the terminal UI (or drive it headless with --headless).
+    Tui(TuiArgs),
+    /// List the embedded and user presets.
+    Presets(PresetsArgs),
+    /// Print the resolved scenario (json adds the Π groups).
+    Show(ShowArgs),
+    /// Print the modes: ω, ω̃ (MSE) and ζ̃ per mode.
+    Modes(ModesArgs),
+    /// Run the transit: peaks for the exact method and MSE.
+    Run(RunArgs),
+    /// Sweep one parameter: peaks or modes at each point.
+    Sweep(SweepArgs),
+    /// Reproduce one of the paper's Section-6 figures.
+    Study(StudyArgs),
+    /// Time the schemes, the studies and a TUI recompute; print a table.
+    Bench(BenchArgs),
+}
+
+/// Scenario selection shared by the commands.
+#[derive(Debug, Args, Clone)]
+pub struct ScenarioArgs {
+    /// Embedded preset name, user preset name, or path to a TOML file.
+    #[arg(long, short, default_value = DEFAULT_PRESET, value_name = "P")]
+    pub preset: String,
+    /// Change a field (preset path such as oscillator.mass) or a Π group (pi1 … pi9); repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// `railvib tui`.
+#[derive(Debug, Args)]
+pub struct TuiArgs {
+    /// Preset to open.
+    #[arg(long, short, default_value = DEFAULT_PRESET, value_name = "P")]
+    pub preset: String,
+    /// Pure-ASCII markers and borders.
+    #[arg(long)]
+    pub ascii: bool,
+    /// Drive the app without a terminal and print the last frame.
+    #[arg(long)]
+    pub headless: bool,
+    /// Frame size for --headless, WxH.
+    #[arg(long, default_value = "100x30", value_name = "WxH")]
+    pub size: String,
+    /// Space-separated keys for --headless: characters, <tab> <backtab> <enter> <esc>
+    /// <up> <down> <left> <right> <space> <ctrl-c>, and <wait>.
+    #[arg(long, default_value = "", value_name = "KEYS", allow_hyphen_values = true)]
+    pub keys: String,
+}
+
+/// Text or JSON.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ListFormat {
+    /// One line each.
+    Text,
+    /// A JSON array.
+    Json,
+}
+
+/// `railvib presets`.
+#[derive(Debug, Args)]
+pub struct PresetsArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ListFormat::Text)]
+    pub format: ListFormat,
+}
+
+/// TOML or JSON.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ShowFormat {
+    /// The preset schema.
+    Toml,
+    /// The scenario with its Π groups and scales.
+    Json,
+}
+
+/// `railvib show`.
+#[derive(Debug, Args)]
+pub struct ShowArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ShowFormat::Toml)]
+    pub format: ShowFormat,
+}
+
+/// JSON, CSV or text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    /// Machine-readable JSON.
+    Json,
+    /// Comma-separated values with a header.
+    Csv,
+    /// A short human summary with units.
+    Text,
+}
+
+/// `railvib modes`.
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Number of modes (overrides analysis.modes).
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = TableFormat::Json)]
+    pub format: TableFormat,
+}
+
+/// Which methods to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// The paper's method (internal variables).
+    Exact,
+    /// The MSE approximation.
+    Mse,
+    /// Both on one time grid.
+    Both,
+}
+
+impl From<MethodArg> for Methods {
+    fn from(m: MethodArg) -> Methods {
+        match m {
+            MethodArg::Exact => Methods::Exact,
+            MethodArg::Mse => Methods::Mse,
+            MethodArg::Both => Methods::Both,
+        }
+    }
+}
+
+/// Which integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SchemeArg {
+    /// The paper's scheme on the dense state space.
+    Reference,
+    /// The structured O(m) scheme (default).
+    Fast,
+}
+
+impl From<SchemeArg> for Scheme {
+    fn from(s: SchemeArg) -> Scheme {
+        match s {
+            SchemeArg::Reference => Scheme::Reference,
+            SchemeArg::Fast => Scheme::Fast,
+        }
+    }
+}
+
+/// Options of one run.
+#[derive(Debug, Args, Clone)]
+pub struct SolveArgs {
+    /// Number of modes (overrides analysis.modes).
+    #[arg(long, value_name = "N")]
+    pub modes: Option<usize>,
+    /// Methods to run.
+    #[arg(long, value_enum, default_value_t = MethodArg::Both)]
+    pub method: MethodArg,
+    /// Integration scheme.
+    #[arg(long, value_enum, default_value_t = SchemeArg::Fast)]
+    pub scheme: SchemeArg,
+    /// Refuse a run needing more time steps than this.
+    #[arg(long, default_value_t = DEFAULT_MAX_STEPS, value_name = "N")]
+    pub max_steps: usize,
+}
+
+/// `railvib run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = TableFormat::Json)]
+    pub format: TableFormat,
+    /// Write time histories (CSV) to this file.
+    #[arg(long, value_name = "FILE")]
+    pub history: Option<PathBuf>,
+}
+
+/// JSON or CSV.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DataFormat {
+    /// The JSON document of the contract.
+    Json,
+    /// One row per point.
+    Csv,
+}
+
+/// What a sweep computes at each point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Quantity {
+    /// Exact and MSE run fields.
+    Peaks,
+    /// ω, ω̃, ζ̃ per mode.
+    Modes,
+}
+
+/// `railvib sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    /// The swept key: a --set path or pi1 … pi9.
+    #[arg(long, value_name = "KEY")]
+    pub param: String,
+    /// First value.
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: f64,
+    /// Last value.
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: f64,
+    /// Number of points.
+    #[arg(long)]
+    pub points: usize,
+    /// Logarithmic spacing.
+    #[arg(long)]
+    pub log: bool,
+    /// What each point computes.
+    #[arg(long, value_enum, default_value_t = Quantity::Peaks)]
+    pub quantity: Quantity,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = DataFormat::Json)]
+    pub format: DataFormat,
+    /// Refuse a sweep needing more time steps than this in all.
+    #[arg(long, default_value_t = DEFAULT_MAX_SWEEP_STEPS, value_name = "N")]
+    pub max_total_steps: usize,
+}
+
+/// `railvib study`.
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    /// fig4, fig5, fig6, fig7, fig8, fig9, fig10, or all (with --svg-dir).
+    pub figure: String,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = DataFormat::Json)]
+    pub format: DataFormat,
+    /// Also draw the figure as SVG into this file.
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// With `all`: write <dir>/<fig>.svg for every figure.
+    #[arg(long, value_name = "DIR")]
+    pub svg_dir: Option<PathBuf>,
+    /// Integration scheme for the peak studies.
+    #[arg(long, value_enum, default_value_t = SchemeArg::Fast)]
+    pub scheme: SchemeArg,
+}
+
+/// `railvib bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Repetitions per measurement (the median is printed).
+    #[arg(long, default_value_t = 5)]
+    pub repeat: usize,
+    /// Skip the slow measurements (reference scheme beyond 24 modes).
+    #[arg(long)]
+    pub quick: bool,
+}

@@ -1,0 +1,115 @@
+//! The headless command line: one function per subcommand, each returning
+//! what goes to stdout. Errors carry the field, the value and what is allowed.
+
+pub mod args;
+mod bench;
+mod modes;
+mod presets;
+mod progress;
+mod run;
+mod scenario;
+mod show;
+mod study;
+mod sweep;
+mod table;
+
+use std::io::{IsTerminal, Write};
+use std::process::ExitCode;
+
+use clap::Parser;
+
+use crate::error::Error;
+use crate::tui::{run_headless, run_terminal, TuiOptions};
+use args::{Cli, Command, TuiArgs};
+
+pub use bench::machine;
+pub use scenario::resolve;
+
+fn size(text: &str) -> Result<(u16, u16), Error> {
+    let bad = || Error::invalid("--size", text, "WxH with W from 20 to 1000 and H from 5 to 500, e.g. 100x30");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u16, u16) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);
+    if !(20..=1000).contains(&w) || !(5..=500).contains(&h) {
+        return Err(bad());
+    }
+    Ok((w, h))
+}
+
+fn tui_options(args: &TuiArgs) -> TuiOptions {
+    TuiOptions {
+        preset: args.preset.clone(),
+        ascii: args.ascii,
+        no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
+    }
+}
+
+fn tui(args: &TuiArgs) -> anyhow::Result<Option<String>> {
+    let options = tui_options(args);
+    crate::model::preset::load_preset(&options.preset)?;
+    if args.headless {
+        let (w, h) = size(&args.size)?;
+        return run_headless(&options, w, h, &args.keys).map(Some);
+    }
+    if !std::io::stdout().is_terminal() {
+        return Err(Error::invalid(
+            "railvib tui",
+            "(stdout is not a terminal)",
+            "a terminal; for scripts use a subcommand (run, modes, …) or `tui --headless`",
+        )
+        .into());
+    }
+    run_terminal(&options)?;
+    Ok(None)
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<Option<String>> {
+    let out = match cli.command {
+        None => {
+            let args = TuiArgs {
+                preset: crate::model::preset::DEFAULT_PRESET.into(),
+                ascii: false,
+                headless: false,
+                size: String::new(),
+                keys: String::new(),
+            };
+            return tui(&args);
+        }
+        Some(Command::Tui(a)) => return tui(&a),
+        Some(Command::Presets(a)) => presets::presets(&a)?,
+        Some(Command::Show(a)) => show::show(&a)?,
+        Some(Command::Modes(a)) => modes::modes(&a)?,
+        Some(Command::Run(a)) => run::run(&a)?,
+        Some(Command::Sweep(a)) => sweep::sweep(&a)?,
+        Some(Command::Study(a)) => study::run_study(&a)?,
+        Some(Command::Bench(a)) => bench::bench(&a)?,
+    };
+    Ok(Some(out))
+}
+
+/// Parse the command line, run it, print, and give the exit code:
+/// 0 ok, 2 bad input (usage, field values, budgets), 1 anything else.
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match dispatch(cli) {
+        Ok(Some(text)) => {
+            let mut out = std::io::stdout().lock();
+            if out.write_all(text.as_bytes()).and_then(|_| out.flush()).is_err() {
+                return ExitCode::from(1);
+            }
+            ExitCode::SUCCESS
+        }
+        Ok(None) => ExitCode::SUCCESS,
+        Err(e) => {
+            let bad_input = e.downcast_ref::<Error>().is_some_and(Error::is_bad_input);
+            eprintln!("railvib: error: {e:#}");
+            ExitCode::from(if bad_input { 2 } else { 1 })
+        }
+    }
+}

@@ -1,0 +1,41 @@
+//! `railvib show`: the resolved scenario, as TOML or as JSON with its Π groups.
+
+use serde_json::json;
+
+use super::args::{ShowArgs, ShowFormat};
+use super::scenario::resolve;
+use crate::dynamics::{plan_grid, DynamicModel, Method, DEFAULT_MAX_STEPS};
+use crate::error::Result;
+use crate::model::preset::to_toml;
+use crate::model::{PiGroups, Scales};
+
+/// The scenario text.
+pub fn show(args: &ShowArgs) -> Result<String> {
+    let s = resolve(&args.scenario, None)?;
+    Ok(match args.format {
+        ShowFormat::Toml => to_toml(&s),
+        ShowFormat::Json => {
+            let mut value = serde_json::to_value(&s).expect("a scenario is JSON");
+            let model = DynamicModel::new(&s, Method::Exact);
+            let grid = plan_grid(&s, &model, usize::MAX).ok();
+            let scales = Scales::of(&s);
+            value["pi"] = serde_json::to_value(PiGroups::of(&s)).expect("numbers");
+            value["scales"] = json!({
+                "length": scales.length, "time": scales.time, "mass": scales.mass,
+                "modulus": scales.modulus,
+            });
+            value["derived"] = json!({
+                "mass_per_length": s.beam.mass_per_length(),
+                "flexural_stiffness": s.beam.flexural_stiffness(),
+                "travel_time": s.travel_time(),
+                "duration": s.duration(),
+                "oscillator_stiffness": s.oscillator.stiffness(),
+                "oscillator_damping": s.oscillator.damping(),
+                "time_step": grid.as_ref().map(|g| g.max_step()),
+                "steps": grid.as_ref().map(|g| g.steps()),
+                "within_default_step_budget": grid.as_ref().is_some_and(|g| g.steps() <= DEFAULT_MAX_STEPS),
+            });
+            serde_json::to_string_pretty(&value).expect("JSON") + "\n"
+        }
+    })
+}

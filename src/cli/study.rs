@@ -1,0 +1,54 @@
+//! `railvib study figN`: a figure of the paper as JSON or CSV, and as SVG.
+
+use std::fs;
+use std::path::Path;
+
+use super::args::{DataFormat, StudyArgs};
+use super::progress::ProgressBar;
+use crate::dynamics::RunOptions;
+use crate::error::{Error, Result};
+use crate::study::{study, study_svg, Figure, Study, SweepControl, DEFAULT_MAX_SWEEP_STEPS};
+
+fn compute(figure: Figure, args: &StudyArgs) -> Result<Study> {
+    let bar = ProgressBar::new(&format!("study {}", figure.name()));
+    let progress = |done: usize, total: usize| bar.update(done, total);
+    let options = RunOptions {
+        scheme: args.scheme.into(),
+        ..RunOptions::default()
+    };
+    study(figure, &options, DEFAULT_MAX_SWEEP_STEPS, SweepControl { cancel: None, progress: Some(&progress) })
+}
+
+fn write_svg(path: &Path, figure: &Study) -> Result<()> {
+    let text = study_svg(figure)?;
+    let tmp = path.with_extension("svg.tmp");
+    fs::write(&tmp, text)
+        .and_then(|_| fs::rename(&tmp, path))
+        .map_err(|e| Error::invalid("--svg", path.display(), format!("a file path that can be written ({e})")))
+}
+
+/// Compute and format.
+pub fn run_study(args: &StudyArgs) -> Result<String> {
+    if args.figure == "all" {
+        let dir = args.svg_dir.as_ref().ok_or_else(|| {
+            Error::invalid("study", "all", "`all` together with --svg-dir DIR (it writes DIR/fig4.svg … DIR/fig10.svg)")
+        })?;
+        let mut out = String::new();
+        for f in Figure::ALL {
+            let s = compute(f, args)?;
+            let path = dir.join(format!("{}.svg", f.name()));
+            write_svg(&path, &s)?;
+            out.push_str(&format!("{}\n", path.display()));
+        }
+        return Ok(out);
+    }
+    let figure = Figure::parse(&args.figure)?;
+    let s = compute(figure, args)?;
+    if let Some(path) = &args.svg {
+        write_svg(path, &s)?;
+    }
+    Ok(match args.format {
+        DataFormat::Json => serde_json::to_string_pretty(&s).expect("JSON") + "\n",
+        DataFormat::Csv => s.to_csv(),
+    })
+}
