@@ -32,10 +32,10 @@ pub mod study;
 pub mod tui;
 
 pub use dynamics::{
-    run_scenario, simulate, Control, DynamicModel, Method, Methods, RunOptions, RunReport,
-    RunResult, Scheme, TimeGrid,
+    Control, DynamicModel, Method, Methods, RunOptions, RunReport, RunResult, Scheme, TimeGrid,
+    run_scenario, simulate,
 };
 pub use error::{Error, Result};
-pub use modal::{mode_table, ModalBasis};
-pub use model::preset::{load_preset, DEFAULT_PRESET};
+pub use modal::{ModalBasis, mode_table};
+pub use model::preset::{DEFAULT_PRESET, load_preset};
 pub use model::{Boundary, PiGroups, Scales, Scenario};

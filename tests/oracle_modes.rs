@@ -11,8 +11,8 @@
 //! - ω_i = sqrt(EJγ⁴/(ρAL⁴) + K0/ρA) and ω_iT0 = sqrt((γ_i/Π1)⁴ + Π7) with the
 //!   scales L0, T0, M0 computed here from their definitions.
 
-use railvib::modal::{elastic_root, mode_table, ModalBasis};
-use railvib::{load_preset, Boundary, Scenario};
+use railvib::modal::{ModalBasis, elastic_root, mode_table};
+use railvib::{Boundary, Scenario, load_preset};
 use std::f64::consts::PI;
 
 const MODES: usize = 60;
@@ -194,7 +194,10 @@ fn slopes_and_curvatures_match_central_differences() {
                 );
             }
         }
-        eprintln!("{boundary:?}: worst relative FD mismatch (φ′, φ″ from φ′, φ″ from φ) = {:.2e} {:.2e} {:.2e}", worst[0], worst[1], worst[2]);
+        eprintln!(
+            "{boundary:?}: worst relative FD mismatch (φ′, φ″ from φ′, φ″ from φ) = {:.2e} {:.2e} {:.2e}",
+            worst[0], worst[1], worst[2]
+        );
     }
 }
 
@@ -202,15 +205,32 @@ fn slopes_and_curvatures_match_central_differences() {
 fn characteristic_roots_match_textbook_tables() {
     // Blevins, table 8-1 (λ_i for the first modes).
     let table: [(Boundary, [f64; 4]); 4] = [
-        (Boundary::ClampedClamped, [4.730_040_74, 7.853_204_62, 10.995_607_8, 14.137_165_5]),
-        (Boundary::ClampedFree, [1.875_104_07, 4.694_091_13, 7.854_757_44, 10.995_540_7]),
-        (Boundary::ClampedPinned, [3.926_602_31, 7.068_582_75, 10.210_176_1, 13.351_768_8]),
-        (Boundary::FreeFree, [4.730_040_74, 7.853_204_62, 10.995_607_8, 14.137_165_5]),
+        (
+            Boundary::ClampedClamped,
+            [4.730_040_74, 7.853_204_62, 10.995_607_8, 14.137_165_5],
+        ),
+        (
+            Boundary::ClampedFree,
+            [1.875_104_07, 4.694_091_13, 7.854_757_44, 10.995_540_7],
+        ),
+        (
+            Boundary::ClampedPinned,
+            [3.926_602_31, 7.068_582_75, 10.210_176_1, 13.351_768_8],
+        ),
+        (
+            Boundary::FreeFree,
+            [4.730_040_74, 7.853_204_62, 10.995_607_8, 14.137_165_5],
+        ),
     ];
     let s = scenario();
     for (boundary, roots) in table {
         let basis = ModalBasis::new(&s, boundary, 6);
-        let elastic: Vec<f64> = basis.modes.iter().map(|m| m.gamma).filter(|&g| g > 0.0).collect();
+        let elastic: Vec<f64> = basis
+            .modes
+            .iter()
+            .map(|m| m.gamma)
+            .filter(|&g| g > 0.0)
+            .collect();
         for (j, expected) in roots.iter().enumerate() {
             assert!(
                 (elastic[j] - expected).abs() < 2e-7,
@@ -287,7 +307,7 @@ fn frequencies_follow_the_eigenvalue_formula_and_dimensionless_groups() {
     assert!((l0 - 21.78).abs() < 0.005, "L0 = {l0}");
     assert!((t0 - 1.4901).abs() < 1e-4, "T0 = {t0}");
     assert!((m0 - 1314.9).abs() < 0.1, "M0 = {m0}");
-    for k0 in [0.0, s.foundation.equilibrium_modulus, 3.5343770_9e7] {
+    for k0 in [0.0, s.foundation.equilibrium_modulus, 35_343_770.9] {
         s.foundation.equilibrium_modulus = k0;
         let pi1 = l / l0;
         let pi7 = k0 * l0 * t0 * t0 / m0;
@@ -314,7 +334,8 @@ fn frequencies_follow_the_eigenvalue_formula_and_dimensionless_groups() {
                 assert!((row.omega - omega).abs() <= tol.max(1e-300));
                 let dimensionless = ((gamma / pi1).powi(4) + pi7).sqrt();
                 assert!(
-                    (row.omega_dimensionless - dimensionless).abs() <= 1e-11 * dimensionless.max(1e-300),
+                    (row.omega_dimensionless - dimensionless).abs()
+                        <= 1e-11 * dimensionless.max(1e-300),
                     "{boundary:?} mode {}: ωT0 = {} vs sqrt((γ/Π1)⁴+Π7) = {dimensionless}",
                     m.index,
                     row.omega_dimensionless

@@ -15,7 +15,7 @@
 //!   exact antisymmetric image extension of that Green's function.
 
 use railvib::dynamics::{History, RunResult};
-use railvib::{load_preset, run_scenario, Control, Methods, RunOptions, Scenario, Scheme};
+use railvib::{Control, Methods, RunOptions, Scenario, Scheme, load_preset, run_scenario};
 use std::f64::consts::PI;
 
 fn moving_force(k0: f64, speed: f64) -> Scenario {
@@ -179,4 +179,42 @@ fn hetenyi_slow_force_on_long_beam_on_elastic_foundation() {
         r.peaks.beam_displacement_peak
     );
     assert!(images_peak > 1.03 * hetenyi);
+}
+
+#[test]
+fn free_free_beam_without_foundation_moves_by_newtons_laws() {
+    // No foundation and free ends: the rigid modes φ1 = 1/sqrt(ρA L) and
+    // φ2 = sqrt(12/(ρA L³)) (x − L/2) obey q̈1 = P φ1, q̈2 = P φ2(ct) from rest
+    // (the state matrix is singular here), so
+    // q1 = P t²/(2 sqrt(ρA L)), q2 = P sqrt(12/(ρA L³)) (c t³/6 − L t²/4).
+    let mut s = moving_force(0.0, 21.781_885_6);
+    s.beam.boundary = railvib::Boundary::FreeFree;
+    s.analysis.modes = 8;
+    let rho_a = s.beam.mass_per_length();
+    let l = s.beam.length;
+    let c = s.transit.speed;
+    let p = s.oscillator.mass * s.analysis.gravity;
+    let a1 = 1.0 / (rho_a * l).sqrt();
+    let a2 = (12.0 / (rho_a * l.powi(3))).sqrt();
+    for scheme in [Scheme::Reference, Scheme::Fast] {
+        let r = run(&s, scheme, true);
+        let h = r.history.as_ref().unwrap();
+        let mut worst = [0.0f64; 2];
+        let scale = [
+            p * a1 * 0.5 * (l / c).powi(2),
+            p * a2 * l * (l / c).powi(2) / 12.0,
+        ];
+        for (k, &t) in h.time.iter().enumerate() {
+            let q = h.modal_at(k);
+            let q1 = p * a1 * 0.5 * t * t;
+            let q2 = p * a2 * (c * t.powi(3) / 6.0 - l * t * t / 4.0);
+            worst[0] = worst[0].max((q[0] - q1).abs() / scale[0]);
+            worst[1] = worst[1].max((q[1] - q2).abs() / scale[1]);
+        }
+        eprintln!(
+            "free-free, no foundation, {scheme:?}: rigid translation error {:.2e}, rotation error {:.2e}",
+            worst[0], worst[1]
+        );
+        assert!(worst[0] < 1e-6 && worst[1] < 1e-6, "{scheme:?}: {worst:?}");
+    }
 }

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::dynamics::{Methods, Scheme, DEFAULT_MAX_STEPS};
+use crate::dynamics::{DEFAULT_MAX_STEPS, Methods, Scheme};
 use crate::model::preset::DEFAULT_PRESET;
 use crate::study::DEFAULT_MAX_SWEEP_STEPS;
 
@@ -68,7 +68,12 @@ pub struct TuiArgs {
     pub size: String,
     /// Space-separated keys for --headless: characters, <tab> <backtab> <enter> <esc>
     /// <up> <down> <left> <right> <space> <ctrl-c>, and <wait>.
-    #[arg(long, default_value = "", value_name = "KEYS", allow_hyphen_values = true)]
+    #[arg(
+        long,
+        default_value = "",
+        value_name = "KEYS",
+        allow_hyphen_values = true
+    )]
     pub keys: String,
 }
 

@@ -6,21 +6,25 @@ use std::time::Instant;
 
 use super::args::BenchArgs;
 use super::table;
-use crate::dynamics::{run_scenario, Control, Methods, RunOptions, Scheme};
+use crate::dynamics::{Control, Methods, RunOptions, Scheme, run_scenario};
 use crate::error::Result;
-use crate::model::preset::{load_preset, DEFAULT_PRESET};
-use crate::model::set::apply_key;
+use crate::modal::{ModalBasis, mode_table};
 use crate::model::Scenario;
-use crate::study::charts::{modal_panels, mode_shapes, peak_panels, Variant};
+use crate::model::preset::{DEFAULT_PRESET, load_preset};
+use crate::model::set::apply_key;
+use crate::study::charts::{Variant, modal_panels, mode_shapes, peak_panels};
 use crate::study::paper::ranges;
 use crate::study::sweep::set_number;
-use crate::study::{study, Figure, SweepControl, SweepSpec, DEFAULT_MAX_SWEEP_STEPS};
-use crate::modal::{mode_table, ModalBasis};
+use crate::study::{DEFAULT_MAX_SWEEP_STEPS, Figure, SweepControl, SweepSpec, study};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
 }
 
 fn time_ms(repeat: usize, mut f: impl FnMut() -> Result<()>) -> Result<f64> {
@@ -34,8 +38,16 @@ fn time_ms(repeat: usize, mut f: impl FnMut() -> Result<()>) -> Result<f64> {
 }
 
 /// The solver's own elapsed_ms (median) and steps of one method.
-fn solver_ms(s: &Scenario, scheme: Scheme, methods: Methods, repeat: usize) -> Result<(f64, usize)> {
-    let opts = RunOptions { scheme, ..RunOptions::default() };
+fn solver_ms(
+    s: &Scenario,
+    scheme: Scheme,
+    methods: Methods,
+    repeat: usize,
+) -> Result<(f64, usize)> {
+    let opts = RunOptions {
+        scheme,
+        ..RunOptions::default()
+    };
     let mut samples = Vec::new();
     let mut steps = 0;
     for _ in 0..repeat.max(1) {
@@ -51,7 +63,11 @@ fn solver_ms(s: &Scenario, scheme: Scheme, methods: Methods, repeat: usize) -> R
 pub fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|t| t.lines().find(|l| l.starts_with("model name")).map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string()))
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
         .unwrap_or_else(|| "unknown CPU".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     format!("{cpu}, {cores} cores")
@@ -64,29 +80,61 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
     let mut rows: Vec<Vec<String>> = Vec::new();
     let mut row = |name: String, ms: f64, steps: Option<usize>| {
         let per = steps.map_or(String::new(), |n| format!("{:.2}", ms * 1e3 / n as f64));
-        rows.push(vec![name, format!("{ms:.2}"), steps.map_or(String::new(), |n| n.to_string()), per]);
+        rows.push(vec![
+            name,
+            format!("{ms:.2}"),
+            steps.map_or(String::new(), |n| n.to_string()),
+            per,
+        ]);
     };
 
     for scheme in [Scheme::Reference, Scheme::Fast] {
         let (ms, steps) = solver_ms(&base, scheme, Methods::Exact, r)?;
-        row(format!("§6.4 case, exact, {} scheme (solver elapsed_ms)", scheme.name()), ms, Some(steps));
+        row(
+            format!(
+                "§6.4 case, exact, {} scheme (solver elapsed_ms)",
+                scheme.name()
+            ),
+            ms,
+            Some(steps),
+        );
         let (ms, steps) = solver_ms(&base, scheme, Methods::Mse, r)?;
-        row(format!("§6.4 case, MSE, {} scheme", scheme.name()), ms, Some(steps));
+        row(
+            format!("§6.4 case, MSE, {} scheme", scheme.name()),
+            ms,
+            Some(steps),
+        );
     }
-    let modes: &[usize] = if args.quick { &[4, 12, 24] } else { &[4, 8, 12, 24, 40, 60] };
+    let modes: &[usize] = if args.quick {
+        &[4, 12, 24]
+    } else {
+        &[4, 8, 12, 24, 40, 60]
+    };
     for &m in modes {
         let mut s = base.clone();
         s.analysis.modes = m;
         let (ms, steps) = solver_ms(&s, Scheme::Fast, Methods::Exact, r)?;
-        row(format!("modes m = {m}, exact, fast (full transit)"), ms, Some(steps));
+        row(
+            format!("modes m = {m}, exact, fast (full transit)"),
+            ms,
+            Some(steps),
+        );
         if m <= 24 || !args.quick {
             // The reference scheme over a short window of ~400 steps (speed raised),
             // for its cost per step at this size.
             let mut short = s.clone();
             let steps_full = steps as f64;
-            apply_key(&mut short, "transit.speed", &format!("{:?}", s.transit.speed * (steps_full / 400.0).max(1.0)))?;
+            apply_key(
+                &mut short,
+                "transit.speed",
+                &format!("{:?}", s.transit.speed * (steps_full / 400.0).max(1.0)),
+            )?;
             let (ms, steps) = solver_ms(&short, Scheme::Reference, Methods::Exact, r.min(3))?;
-            row(format!("modes m = {m}, exact, reference (~400 steps)"), ms, Some(steps));
+            row(
+                format!("modes m = {m}, exact, reference (~400 steps)"),
+                ms,
+                Some(steps),
+            );
         }
     }
     for target in [1_000usize, 10_000, 100_000] {
@@ -97,7 +145,15 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
     }
     let mut total = 0.0;
     for f in Figure::ALL {
-        let ms = time_ms(r.min(3), || study(f, &RunOptions::default(), DEFAULT_MAX_SWEEP_STEPS, SweepControl::default()).map(|_| ()))?;
+        let ms = time_ms(r.min(3), || {
+            study(
+                f,
+                &RunOptions::default(),
+                DEFAULT_MAX_SWEEP_STEPS,
+                SweepControl::default(),
+            )
+            .map(|_| ())
+        })?;
         total += ms;
         row(format!("study {} (end to end)", f.name()), ms, None);
     }
@@ -115,12 +171,29 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
         })?,
         None,
     );
-    let pi1 = SweepSpec { param: "pi1".into(), from: ranges::PI1.0, to: ranges::PI1.1, points: 41, log: false }.values()?;
-    let pi9 = SweepSpec { param: "pi9".into(), from: ranges::PI9.0, to: ranges::PI9.1, points: 61, log: true }.values()?;
+    let pi1 = SweepSpec {
+        param: "pi1".into(),
+        from: ranges::PI1.0,
+        to: ranges::PI1.1,
+        points: 41,
+        log: false,
+    }
+    .values()?;
+    let pi9 = SweepSpec {
+        param: "pi9".into(),
+        from: ranges::PI9.0,
+        to: ranges::PI9.1,
+        points: 61,
+        log: true,
+    }
+    .values()?;
     row(
         "TUI recompute: Frequencies tab".into(),
         time_ms(r, || {
-            let v = [Variant { label: "current", scenario: edited.clone() }];
+            let v = [Variant {
+                label: "current",
+                scenario: edited.clone(),
+            }];
             modal_panels(&v, "pi1", "Π1", &pi1, false, 6)?;
             modal_panels(&v, "pi9", "Π9", &pi9, true, 6)?;
             Ok(())
@@ -130,16 +203,36 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
     row(
         "TUI recompute: Response tab (both methods, histories)".into(),
         time_ms(r, || {
-            let opts = RunOptions { keep_history: true, ..RunOptions::default() };
+            let opts = RunOptions {
+                keep_history: true,
+                ..RunOptions::default()
+            };
             run_scenario(&edited, Methods::Both, &opts, Control::default()).map(|_| ())
         })?,
         None,
     );
-    let pi3 = SweepSpec { param: "pi3".into(), from: ranges::PI3.0, to: ranges::PI3.1, points: 9, log: false }.values()?;
+    let pi3 = SweepSpec {
+        param: "pi3".into(),
+        from: ranges::PI3.0,
+        to: ranges::PI3.1,
+        points: 9,
+        log: false,
+    }
+    .values()?;
     row(
         "TUI recompute: Peaks tab (Π3, 9 points, both methods)".into(),
         time_ms(r, || {
-            peak_panels(&edited, &|s, v| set_number(s, "pi3", v), &pi3, "Π3", false, &RunOptions::default(), DEFAULT_MAX_SWEEP_STEPS, SweepControl::default()).map(|_| ())
+            peak_panels(
+                &edited,
+                &|s, v| set_number(s, "pi3", v),
+                &pi3,
+                "Π3",
+                false,
+                &RunOptions::default(),
+                DEFAULT_MAX_SWEEP_STEPS,
+                SweepControl::default(),
+            )
+            .map(|_| ())
         })?,
         None,
     );

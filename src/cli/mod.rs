@@ -19,16 +19,25 @@ use std::process::ExitCode;
 use clap::Parser;
 
 use crate::error::Error;
-use crate::tui::{run_headless, run_terminal, TuiOptions};
+use crate::tui::{TuiOptions, run_headless, run_terminal};
 use args::{Cli, Command, TuiArgs};
 
 pub use bench::machine;
 pub use scenario::resolve;
 
 fn size(text: &str) -> Result<(u16, u16), Error> {
-    let bad = || Error::invalid("--size", text, "WxH with W from 20 to 1000 and H from 5 to 500, e.g. 100x30");
+    let bad = || {
+        Error::invalid(
+            "--size",
+            text,
+            "WxH with W from 20 to 1000 and H from 5 to 500, e.g. 100x30",
+        )
+    };
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
-    let (w, h): (u16, u16) = (w.trim().parse().map_err(|_| bad())?, h.trim().parse().map_err(|_| bad())?);
+    let (w, h): (u16, u16) = (
+        w.trim().parse().map_err(|_| bad())?,
+        h.trim().parse().map_err(|_| bad())?,
+    );
     if !(20..=1000).contains(&w) || !(5..=500).contains(&h) {
         return Err(bad());
     }
@@ -100,7 +109,11 @@ pub fn main() -> ExitCode {
     match dispatch(cli) {
         Ok(Some(text)) => {
             let mut out = std::io::stdout().lock();
-            if out.write_all(text.as_bytes()).and_then(|_| out.flush()).is_err() {
+            if out
+                .write_all(text.as_bytes())
+                .and_then(|_| out.flush())
+                .is_err()
+            {
                 return ExitCode::from(1);
             }
             ExitCode::SUCCESS

@@ -6,14 +6,16 @@ use super::args::{ModesArgs, TableFormat};
 use super::scenario::resolve;
 use super::table;
 use crate::error::Result;
-use crate::modal::{mode_table, ModalBasis, ModeRow};
+use crate::modal::{ModalBasis, ModeRow, mode_table};
 
 /// The table as JSON, CSV or aligned text.
 pub fn modes(args: &ModesArgs) -> Result<String> {
     let s = resolve(&args.scenario, args.modes)?;
     let rows = mode_table(&s, &ModalBasis::of(&s));
     Ok(match args.format {
-        TableFormat::Json => serde_json::to_string_pretty(&json!({ "modes": rows })).expect("JSON") + "\n",
+        TableFormat::Json => {
+            serde_json::to_string_pretty(&json!({ "modes": rows })).expect("JSON") + "\n"
+        }
         TableFormat::Csv => csv_rows(&rows),
         TableFormat::Text => {
             let body: Vec<Vec<String>> = rows
@@ -38,7 +40,16 @@ pub fn modes(args: &ModesArgs) -> Result<String> {
                 s.beam.boundary.name(),
                 s.beam.length,
                 table::render(
-                    &["mode", "γ", "α (1/s²)", "ω (rad/s)", "ω·T0", "ω̃ (rad/s)", "ω̃·T0", "ζ̃"],
+                    &[
+                        "mode",
+                        "γ",
+                        "α (1/s²)",
+                        "ω (rad/s)",
+                        "ω·T0",
+                        "ω̃ (rad/s)",
+                        "ω̃·T0",
+                        "ζ̃"
+                    ],
                     &body
                 )
             )

@@ -5,7 +5,7 @@ use serde_json::json;
 use super::args::{ListFormat, PresetsArgs};
 use super::table;
 use crate::error::Result;
-use crate::model::preset::{list_presets, PresetSource};
+use crate::model::preset::{PresetSource, list_presets};
 
 /// The listing as text or JSON.
 pub fn presets(args: &PresetsArgs) -> Result<String> {

@@ -7,7 +7,9 @@ use std::path::Path;
 use super::args::{RunArgs, SolveArgs, TableFormat};
 use super::scenario::resolve;
 use super::table;
-use crate::dynamics::{run_scenario, Control, History, RunOptions, RunReport, RunSummary, ScenarioRun};
+use crate::dynamics::{
+    Control, History, RunOptions, RunReport, RunSummary, ScenarioRun, run_scenario,
+};
 use crate::error::{Error, Result};
 use crate::model::Scenario;
 
@@ -26,7 +28,12 @@ pub fn run(args: &RunArgs) -> Result<String> {
     if let Some(path) = &args.history {
         check_writable(path)?;
     }
-    let result = run_scenario(&s, args.solve.method.into(), &options(&args.solve, args.history.is_some()), Control::default())?;
+    let result = run_scenario(
+        &s,
+        args.solve.method.into(),
+        &options(&args.solve, args.history.is_some()),
+        Control::default(),
+    )?;
     if let Some(path) = &args.history {
         write_history(path, &result)?;
     }
@@ -38,7 +45,11 @@ pub fn run(args: &RunArgs) -> Result<String> {
 }
 
 fn history_error(path: &Path, e: std::io::Error) -> Error {
-    Error::invalid("--history", path.display(), format!("a file path that can be written ({e})"))
+    Error::invalid(
+        "--history",
+        path.display(),
+        format!("a file path that can be written ({e})"),
+    )
 }
 
 fn check_writable(path: &Path) -> Result<()> {
@@ -59,20 +70,32 @@ fn check_writable(path: &Path) -> Result<()> {
 fn write_history(path: &Path, run: &ScenarioRun) -> Result<()> {
     let runs: Vec<(&str, &History)> = [("exact", &run.exact), ("mse", &run.mse)]
         .into_iter()
-        .filter_map(|(name, r)| r.as_ref().and_then(|r| r.history.as_ref()).map(|h| (name, h)))
+        .filter_map(|(name, r)| {
+            r.as_ref()
+                .and_then(|r| r.history.as_ref())
+                .map(|h| (name, h))
+        })
         .collect();
     let Some((_, first)) = runs.first() else {
         return Ok(());
     };
     let mut header = vec!["t_s".to_string(), "x_v_m".to_string()];
     for (name, _) in &runs {
-        for col in ["contact_displacement_m", "midspan_displacement_m", "oscillator_acceleration_m_s2", "contact_force_n"] {
+        for col in [
+            "contact_displacement_m",
+            "midspan_displacement_m",
+            "oscillator_acceleration_m_s2",
+            "contact_force_n",
+        ] {
             header.push(format!("{name}_{col}"));
         }
     }
     let mut text = header.join(",") + "\n";
     for i in 0..first.len() {
-        let mut row = vec![format!("{:.9e}", first.time[i]), format!("{:.9e}", first.position[i])];
+        let mut row = vec![
+            format!("{:.9e}", first.time[i]),
+            format!("{:.9e}", first.position[i]),
+        ];
         for (_, h) in &runs {
             row.push(format!("{:.9e}", h.contact_displacement[i]));
             row.push(format!("{:.9e}", h.midspan_displacement[i]));
@@ -114,7 +137,10 @@ fn csv_report(report: &RunReport) -> String {
 }
 
 fn text_report(s: &Scenario, report: &RunReport) -> String {
-    let any = report.exact.or(report.mse).expect("at least one method ran");
+    let any = report
+        .exact
+        .or(report.mse)
+        .expect("at least one method ran");
     let mut out = format!(
         "{}: {} beam, L = {:.3} m, {} modes; {} steps of {:.4} ms ({} scheme)\n",
         s.name,
@@ -125,28 +151,53 @@ fn text_report(s: &Scenario, report: &RunReport) -> String {
         any.dt * 1e3,
         any.scheme.name()
     );
-    let fields: [(&str, &str, f64, fn(&RunSummary) -> Option<f64>); 5] = [
-        ("beam displacement peak", "mm", 1e3, |r| Some(r.beam_displacement_peak)),
-        ("contact displacement peak", "mm", 1e3, |r| Some(r.contact_displacement_peak)),
-        ("midspan displacement peak", "mm", 1e3, |r| Some(r.midspan_displacement_peak)),
-        ("oscillator acceleration peak", "m/s²", 1.0, |r| r.oscillator_acceleration_peak),
-        ("  as a fraction of g", "g", 1.0, |r| r.oscillator_acceleration_peak_dimensionless),
+    type Field = fn(&RunSummary) -> Option<f64>;
+    let fields: [(&str, &str, f64, Field); 5] = [
+        ("beam displacement peak", "mm", 1e3, |r| {
+            Some(r.beam_displacement_peak)
+        }),
+        ("contact displacement peak", "mm", 1e3, |r| {
+            Some(r.contact_displacement_peak)
+        }),
+        ("midspan displacement peak", "mm", 1e3, |r| {
+            Some(r.midspan_displacement_peak)
+        }),
+        ("oscillator acceleration peak", "m/s²", 1.0, |r| {
+            r.oscillator_acceleration_peak
+        }),
+        ("  as a fraction of g", "g", 1.0, |r| {
+            r.oscillator_acceleration_peak_dimensionless
+        }),
     ];
     let cell = |r: Option<RunSummary>, f: fn(&RunSummary) -> Option<f64>, k: f64, unit: &str| {
-        r.and_then(|r| f(&r)).map_or("—".to_string(), |v| format!("{:.5} {unit}", v * k))
+        r.and_then(|r| f(&r))
+            .map_or("—".to_string(), |v| format!("{:.5} {unit}", v * k))
     };
     let rows: Vec<Vec<String>> = fields
         .iter()
         .map(|&(name, unit, k, f)| {
-            let err = match (report.exact.and_then(|r| f(&r)), report.mse.and_then(|r| f(&r))) {
+            let err = match (
+                report.exact.and_then(|r| f(&r)),
+                report.mse.and_then(|r| f(&r)),
+            ) {
                 (Some(e), Some(m)) if e != 0.0 => format!("{:+.1} %", (m - e) / e * 100.0),
                 _ => "—".into(),
             };
-            vec![name.to_string(), cell(report.exact, f, k, unit), cell(report.mse, f, k, unit), err]
+            vec![
+                name.to_string(),
+                cell(report.exact, f, k, unit),
+                cell(report.mse, f, k, unit),
+                err,
+            ]
         })
         .collect();
     out.push_str(&table::render(&["", "exact", "MSE", "MSE error"], &rows));
-    let time = |r: Option<RunSummary>| r.map_or("—".to_string(), |r| format!("{:.2} ms", r.elapsed_ms));
-    out.push_str(&format!("solver time: exact {}, MSE {}\n", time(report.exact), time(report.mse)));
+    let time =
+        |r: Option<RunSummary>| r.map_or("—".to_string(), |r| format!("{:.2} ms", r.elapsed_ms));
+    out.push_str(&format!(
+        "solver time: exact {}, MSE {}\n",
+        time(report.exact),
+        time(report.mse)
+    ));
     out
 }

@@ -4,7 +4,7 @@ use super::args::ScenarioArgs;
 use crate::error::{Error, Result};
 use crate::model::preset::load_preset;
 use crate::model::set::apply_all;
-use crate::model::{Scenario, MAX_MODES};
+use crate::model::{MAX_MODES, Scenario};
 
 /// Load the preset, apply every `--set` in order, override the modes, validate.
 pub fn resolve(args: &ScenarioArgs, modes: Option<usize>) -> Result<Scenario> {
@@ -12,7 +12,11 @@ pub fn resolve(args: &ScenarioArgs, modes: Option<usize>) -> Result<Scenario> {
     apply_all(&mut s, &args.set)?;
     if let Some(m) = modes {
         if m == 0 || m > MAX_MODES {
-            return Err(Error::invalid("--modes", m, format!("a whole number from 1 to {MAX_MODES}")));
+            return Err(Error::invalid(
+                "--modes",
+                m,
+                format!("a whole number from 1 to {MAX_MODES}"),
+            ));
         }
         s.analysis.modes = m;
     }

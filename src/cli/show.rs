@@ -4,7 +4,7 @@ use serde_json::json;
 
 use super::args::{ShowArgs, ShowFormat};
 use super::scenario::resolve;
-use crate::dynamics::{plan_grid, DynamicModel, Method, DEFAULT_MAX_STEPS};
+use crate::dynamics::{DEFAULT_MAX_STEPS, DynamicModel, Method, plan_grid};
 use crate::error::Result;
 use crate::model::preset::to_toml;
 use crate::model::{PiGroups, Scales};

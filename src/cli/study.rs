@@ -7,7 +7,7 @@ use super::args::{DataFormat, StudyArgs};
 use super::progress::ProgressBar;
 use crate::dynamics::RunOptions;
 use crate::error::{Error, Result};
-use crate::study::{study, study_svg, Figure, Study, SweepControl, DEFAULT_MAX_SWEEP_STEPS};
+use crate::study::{DEFAULT_MAX_SWEEP_STEPS, Figure, Study, SweepControl, study, study_svg};
 
 fn compute(figure: Figure, args: &StudyArgs) -> Result<Study> {
     let bar = ProgressBar::new(&format!("study {}", figure.name()));
@@ -16,7 +16,15 @@ fn compute(figure: Figure, args: &StudyArgs) -> Result<Study> {
         scheme: args.scheme.into(),
         ..RunOptions::default()
     };
-    study(figure, &options, DEFAULT_MAX_SWEEP_STEPS, SweepControl { cancel: None, progress: Some(&progress) })
+    study(
+        figure,
+        &options,
+        DEFAULT_MAX_SWEEP_STEPS,
+        SweepControl {
+            cancel: None,
+            progress: Some(&progress),
+        },
+    )
 }
 
 fn write_svg(path: &Path, figure: &Study) -> Result<()> {
@@ -24,14 +32,24 @@ fn write_svg(path: &Path, figure: &Study) -> Result<()> {
     let tmp = path.with_extension("svg.tmp");
     fs::write(&tmp, text)
         .and_then(|_| fs::rename(&tmp, path))
-        .map_err(|e| Error::invalid("--svg", path.display(), format!("a file path that can be written ({e})")))
+        .map_err(|e| {
+            Error::invalid(
+                "--svg",
+                path.display(),
+                format!("a file path that can be written ({e})"),
+            )
+        })
 }
 
 /// Compute and format.
 pub fn run_study(args: &StudyArgs) -> Result<String> {
     if args.figure == "all" {
         let dir = args.svg_dir.as_ref().ok_or_else(|| {
-            Error::invalid("study", "all", "`all` together with --svg-dir DIR (it writes DIR/fig4.svg … DIR/fig10.svg)")
+            Error::invalid(
+                "study",
+                "all",
+                "`all` together with --svg-dir DIR (it writes DIR/fig4.svg … DIR/fig10.svg)",
+            )
         })?;
         let mut out = String::new();
         for f in Figure::ALL {

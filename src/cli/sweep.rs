@@ -8,7 +8,7 @@ use super::run::options;
 use super::scenario::resolve;
 use crate::dynamics::RunSummary;
 use crate::error::Result;
-use crate::study::{sweep_modes, sweep_peaks, ModeSweep, PeakSweep, SweepControl, SweepSpec};
+use crate::study::{ModeSweep, PeakSweep, SweepControl, SweepSpec, sweep_modes, sweep_peaks};
 
 /// Sweep and format.
 pub fn sweep(args: &SweepArgs) -> Result<String> {
@@ -35,9 +35,18 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
                 cancel: None,
                 progress: Some(&progress),
             };
-            let result = sweep_peaks(&s, &spec, args.solve.method.into(), &options(&args.solve, false), args.max_total_steps, control)?;
+            let result = sweep_peaks(
+                &s,
+                &spec,
+                args.solve.method.into(),
+                &options(&args.solve, false),
+                args.max_total_steps,
+                control,
+            )?;
             Ok(match args.format {
-                DataFormat::Json => serde_json::to_string_pretty(&json!(result)).expect("JSON") + "\n",
+                DataFormat::Json => {
+                    serde_json::to_string_pretty(&json!(result)).expect("JSON") + "\n"
+                }
                 DataFormat::Csv => peaks_csv(&result),
             })
         }
@@ -99,7 +108,15 @@ fn modes_csv(result: &ModeSweep) -> String {
         for r in &p.modes {
             out.push_str(&format!(
                 "{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e}\n",
-                p.value, r.index, r.gamma, r.alpha, r.omega, r.omega_dimensionless, r.mse_omega, r.mse_omega_dimensionless, r.mse_damping_ratio
+                p.value,
+                r.index,
+                r.gamma,
+                r.alpha,
+                r.omega,
+                r.omega_dimensionless,
+                r.mse_omega,
+                r.mse_omega_dimensionless,
+                r.mse_damping_ratio
             ));
         }
     }

@@ -46,6 +46,7 @@ mod tests {
     #[test]
     fn columns_align() {
         let t = super::render(&["a", "bb"], &[vec!["xyz".into(), "1".into()]]);
-        assert_eq!(t, "a     bb\nxyz    1\n");
+        // widths 3 and 2, two spaces between columns, numbers right-aligned
+        assert_eq!(t, "a    bb\nxyz   1\n");
     }
 }

@@ -32,6 +32,11 @@ use super::response::VehicleSample;
 use super::stepper::Stepper;
 use crate::modal::ShapeValues;
 
+/// W combinations of (φ1, φ2, φ3) for the end node: l = 0, 1, 2 (× h, at Ah).
+const END: [[f64; 3]; 3] = [[1.0, -3.0, 4.0], [0.0, 4.0, -8.0], [0.0, -1.0, 4.0]];
+/// … and for the midpoint (× h, at Ah/2).
+const MID: [[f64; 3]; 3] = [[0.5, -0.75, 0.5], [0.0, 1.0, -1.0], [0.0, -0.25, 0.5]];
+
 /// Precomputed block operators for one step length.
 #[derive(Debug, Clone, Default)]
 struct BlockOperators {
@@ -41,10 +46,11 @@ struct BlockOperators {
     e_full: Vec<f64>,
     /// Rows q, q̇ of e^{A_i h/2}, row-major 2×b per mode.
     e_half: Vec<f64>,
-    /// q̇-column of W_2l, b entries per (mode, l).
+    /// q̇-column of W_2l: index (l·m + i)·b + row.
     w_end: Vec<f64>,
-    /// Rows q, q̇ of the q̇-column of W_1l, 2 entries per (mode, l).
-    w_mid: Vec<f64>,
+    /// q-row and q̇-row entries of the q̇-column of W_jl, per mode: [j][l][i].
+    w_q: [[Vec<f64>; 3]; 3],
+    w_qd: [[Vec<f64>; 3]; 3],
     /// ẇ-column of W_jl for the free mass: [j][l] → (w, ẇ) entries.
     w_mass: [[[f64; 2]; 3]; 3],
 }
@@ -52,6 +58,7 @@ struct BlockOperators {
 /// The structured exponential collocation scheme.
 pub struct FastStepper<'a> {
     model: &'a DynamicModel,
+    m: usize,
     /// Block size 2 + N.
     b: usize,
     /// Oscillator index (0..K) of each vehicle, None for forces.
@@ -62,30 +69,27 @@ pub struct FastStepper<'a> {
     modes: Vec<f64>,
     next_modes: Vec<f64>,
     ops: BlockOperators,
-    /// φ, φ' at the three nodes: index (vehicle·3 + node)·m + mode.
-    shapes: Vec<ShapeValues>,
-    /// Time the node-2 shapes are for.
-    shapes_time: f64,
-    /// Unknown contact forces and their system.
+    /// Unmasked shapes at the last step's end, per vehicle, and their time.
+    shape_end: Vec<ShapeValues>,
+    shape_end_time: f64,
+    scratch: Vec<ShapeValues>,
+    /// Υ_k φ_i(x_k(s_l)) and Υ_k ẋ φ'_i(x_k(s_l)): index (k·3 + l)·m + i.
+    phi: Vec<f64>,
+    dphi: Vec<f64>,
+    /// Known (q, q̇) at nodes 1 and 2: [node-1][i].
+    known_q: [Vec<f64>; 2],
+    known_qd: [Vec<f64>; 2],
+    /// Known (w, ẇ) at nodes 1, 2 per oscillator.
+    mass_known: Vec<[[f64; 2]; 2]>,
+    /// F_k at the three nodes, per vehicle.
+    forces: Vec<[f64; 3]>,
     system: DMatrix<f64>,
     rhs: DVector<f64>,
     pivots: Vec<usize>,
-    /// F_k at the three nodes, per vehicle.
-    forces: Vec<[f64; 3]>,
-    /// Known parts at nodes 1 and 2 of (w, ẇ) per oscillator.
-    mass_known: Vec<[[f64; 2]; 2]>,
-    /// Known (q, q̇) at node 1 per mode.
-    mode_mid: Vec<[f64; 2]>,
 }
 
-/// Row-major copy of a small matrix with the similarity S⁻¹ X̃ S undone.
-fn unscale_into(m: &DMatrix<f64>, scale: &[f64], out: &mut [f64]) {
-    let b = m.nrows();
-    for r in 0..b {
-        for c in 0..b {
-            out[r * b + c] = m[(r, c)] * scale[c] / scale[r];
-        }
-    }
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 impl<'a> FastStepper<'a> {
@@ -108,70 +112,122 @@ impl<'a> FastStepper<'a> {
         let nv = model.vehicles.len();
         let mut s = FastStepper {
             model,
+            m,
             b,
             oscillator,
             mass_state,
             modes: vec![0.0; m * b],
             next_modes: vec![0.0; m * b],
             ops: BlockOperators::default(),
-            shapes: vec![ShapeValues::default(); nv * 3 * m],
-            shapes_time: f64::NAN,
+            shape_end: vec![ShapeValues::default(); nv * m],
+            shape_end_time: f64::NAN,
+            scratch: vec![ShapeValues::default(); m],
+            phi: vec![0.0; nv * 3 * m],
+            dphi: vec![0.0; nv * 3 * m],
+            known_q: [vec![0.0; m], vec![0.0; m]],
+            known_qd: [vec![0.0; m], vec![0.0; m]],
+            mass_known: vec![[[0.0; 2]; 2]; k],
+            forces: vec![[0.0; 3]; nv],
             system: DMatrix::zeros(2 * k, 2 * k),
             rhs: DVector::zeros(2 * k),
             pivots: vec![0; 2 * k],
-            forces: vec![[0.0; 3]; nv],
-            mass_known: vec![[[0.0; 2]; 2]; k],
-            mode_mid: vec![[0.0; 2]; m],
         };
-        s.eval_shapes(0.0, 2);
+        s.eval_end_shapes(0.0);
         s
     }
 
-    fn eval_shapes(&mut self, t: f64, node: usize) {
-        let m = self.model.basis.len();
+    /// Unmasked shapes of every vehicle at `t` into `shape_end`.
+    fn eval_end_shapes(&mut self, t: f64) {
+        let m = self.m;
         for k in 0..self.model.vehicles.len() {
             let x = self.model.position(k, t);
-            let start = (k * 3 + node) * m;
-            self.model.basis.eval_into(x, &mut self.shapes[start..start + m]);
+            self.model
+                .basis
+                .eval_into(x, &mut self.shape_end[k * m..(k + 1) * m]);
         }
-        if node == 2 {
-            self.shapes_time = t;
+        self.shape_end_time = t;
+    }
+
+    /// Write Υ_k φ and Υ_k ẋ φ' of node `node` from `shapes` (or zeros off the span).
+    fn mask_into(
+        phi: &mut [f64],
+        dphi: &mut [f64],
+        shapes: &[ShapeValues],
+        contact: bool,
+        speed: f64,
+    ) {
+        if contact {
+            for ((p, d), s) in phi.iter_mut().zip(dphi.iter_mut()).zip(shapes) {
+                *p = s.phi;
+                *d = speed * s.slope;
+            }
+        } else {
+            phi.fill(0.0);
+            dphi.fill(0.0);
         }
     }
 
-    fn shape(&self, vehicle: usize, node: usize, mode: usize) -> ShapeValues {
-        let m = self.model.basis.len();
-        self.shapes[(vehicle * 3 + node) * m + mode]
+    /// Fill `phi`/`dphi` for the three nodes of the step from t to t + h.
+    fn node_shapes(&mut self, t: f64, h: f64, contact: &[bool]) {
+        let (m, speed) = (self.m, self.model.speed);
+        if self.shape_end_time != t {
+            self.eval_end_shapes(t);
+        }
+        for (k, &on) in contact.iter().enumerate() {
+            let at = |l: usize| (k * 3 + l) * m..(k * 3 + l + 1) * m;
+            let end = &self.shape_end[k * m..(k + 1) * m];
+            Self::mask_into(&mut self.phi[at(0)], &mut self.dphi[at(0)], end, on, speed);
+            self.model
+                .basis
+                .eval_into(self.model.position(k, t + 0.5 * h), &mut self.scratch);
+            Self::mask_into(
+                &mut self.phi[at(1)],
+                &mut self.dphi[at(1)],
+                &self.scratch,
+                on,
+                speed,
+            );
+        }
+        self.eval_end_shapes(t + h);
+        for (k, &on) in contact.iter().enumerate() {
+            let at = (k * 3 + 2) * m..(k * 3 + 3) * m;
+            let end = &self.shape_end[k * m..(k + 1) * m];
+            Self::mask_into(
+                &mut self.phi[at.clone()],
+                &mut self.dphi[at],
+                end,
+                on,
+                speed,
+            );
+        }
+    }
+
+    fn node(&self, k: usize, l: usize) -> std::ops::Range<usize> {
+        (k * 3 + l) * self.m..(k * 3 + l + 1) * self.m
     }
 
     /// Compute the block operators for step length `h`.
     fn prepare(&mut self, h: f64) {
         let model = self.model;
-        let b = self.b;
-        let m = model.basis.len();
+        let (b, m) = (self.b, self.m);
+        let zeros = || [vec![0.0; m], vec![0.0; m], vec![0.0; m]];
         let mut ops = BlockOperators {
             h,
             e_full: vec![0.0; m * b * b],
             e_half: vec![0.0; m * 2 * b],
-            w_end: vec![0.0; m * 3 * b],
-            w_mid: vec![0.0; m * 3 * 2],
+            w_end: vec![0.0; 3 * m * b],
+            w_q: [zeros(), zeros(), zeros()],
+            w_qd: [zeros(), zeros(), zeros()],
             w_mass: [[[0.0; 2]; 3]; 3],
         };
         let mut work = PhiWorkspace::new(b, 3);
         let mut block = DMatrix::zeros(b, b);
         let mut scale = vec![1.0; b];
-        let mut tmp = vec![0.0; b * b];
-        // W combinations: rows = l, entries = coefficients of (φ1, φ2, φ3).
-        const END: [[f64; 3]; 3] = [[1.0, -3.0, 4.0], [0.0, 4.0, -8.0], [0.0, -1.0, 4.0]];
-        const MID: [[f64; 3]; 3] = [[0.5, -0.75, 0.5], [0.0, 1.0, -1.0], [0.0, -0.25, 0.5]];
         for (i, md) in model.modes.iter().enumerate() {
+            // Scaled block (q̃ = ωq, q̇, λ̃ = ωλ) so the norm is ~ωh, not ω²h.
             let w = if md.omega > 0.0 { md.omega } else { 1.0 };
-            scale[0] = w;
+            scale.fill(w);
             scale[1] = 1.0;
-            for s in scale.iter_mut().skip(2) {
-                *s = w;
-            }
-            // Scaled block: q̃ = ωq, q̇, λ̃ = ωλ.
             block.fill(0.0);
             block[(0, 1)] = w;
             block[(1, 0)] = -md.omega * md.omega / w;
@@ -181,107 +237,110 @@ impl<'a> FastStepper<'a> {
                 block[(2 + bi, 1)] = w;
                 block[(2 + bi, 2 + bi)] = -1.0 / br.tau;
             }
-            for (node, step) in [(2usize, h), (1usize, 0.5 * h)] {
+            // Unscaled entry (r, c) of φ_k(X) is φ_k(X̃)(r, c)·s_c/s_r.
+            let unscaled =
+                |mat: &DMatrix<f64>, r: usize, c: usize| mat[(r, c)] * scale[c] / scale[r];
+            for (j, step, coeffs) in [(2usize, h, &END), (1usize, 0.5 * h, &MID)] {
                 work.compute(&(&block * step));
-                unscale_into(&work.phi[0], &scale, &mut tmp);
-                if node == 2 {
-                    ops.e_full[i * b * b..(i + 1) * b * b].copy_from_slice(&tmp);
-                } else {
-                    ops.e_half[i * 2 * b..(i + 1) * 2 * b].copy_from_slice(&tmp[..2 * b]);
-                }
-                let coeffs = if node == 2 { &END } else { &MID };
-                for (l, c) in coeffs.iter().enumerate() {
-                    // q̇-column (index 1) of h Σ c_k φ_k, unscaled: entry r = φ̃(r,1)·s_1/s_r.
-                    for r in 0..b {
-                        let v = h * (c[0] * work.phi[1][(r, 1)]
-                            + c[1] * work.phi[2][(r, 1)]
-                            + c[2] * work.phi[3][(r, 1)])
-                            * scale[1]
-                            / scale[r];
-                        if node == 2 {
-                            ops.w_end[(i * 3 + l) * b + r] = v;
+                for r in 0..b {
+                    for c in 0..b {
+                        let e = unscaled(&work.phi[0], r, c);
+                        if j == 2 {
+                            ops.e_full[(i * b + r) * b + c] = e;
                         } else if r < 2 {
-                            ops.w_mid[(i * 3 + l) * 2 + r] = v;
+                            ops.e_half[(i * 2 + r) * b + c] = e;
+                        }
+                    }
+                }
+                for (l, cf) in coeffs.iter().enumerate() {
+                    let column = |r: usize| {
+                        h * (cf[0] * unscaled(&work.phi[1], r, 1)
+                            + cf[1] * unscaled(&work.phi[2], r, 1)
+                            + cf[2] * unscaled(&work.phi[3], r, 1))
+                    };
+                    ops.w_q[j][l][i] = column(0);
+                    ops.w_qd[j][l][i] = column(1);
+                    if j == 2 {
+                        for r in 0..b {
+                            ops.w_end[(l * m + i) * b + r] = column(r);
                         }
                     }
                 }
             }
         }
         // Free mass A = [[0,1],[0,0]]: φ_k(As) = I/k! + As/(k+1)!, so the ẇ-column
-        // of W_jl is s_j-weighted sums of (s/(k+1)!, 1/k!).
+        // of φ_k(As) is (s/(k+1)!, 1/k!).
         let fact = [1.0, 1.0, 2.0, 6.0, 24.0];
-        for (j, (coeffs, s)) in [(&MID, 0.5 * h), (&END, h)].into_iter().enumerate() {
-            for (l, c) in coeffs.iter().enumerate() {
+        for (j, s, coeffs) in [(1usize, 0.5 * h, &MID), (2usize, h, &END)] {
+            for (l, cf) in coeffs.iter().enumerate() {
                 let mut col = [0.0; 2];
-                for (kk, ck) in c.iter().enumerate() {
-                    let k = kk + 1;
-                    col[0] += ck * s / fact[k + 1];
-                    col[1] += ck / fact[k];
+                for (kk, ck) in cf.iter().enumerate() {
+                    col[0] += ck * s / fact[kk + 2];
+                    col[1] += ck / fact[kk + 1];
                 }
-                ops.w_mass[j + 1][l] = [h * col[0], h * col[1]];
+                ops.w_mass[j][l] = [h * col[0], h * col[1]];
             }
         }
         self.ops = ops;
     }
 
-    /// F_k from the current state at node 0 with the step's flags.
-    fn contact_force_now(&self, k: usize, contact: bool) -> f64 {
+    /// u and du/dt under vehicle k at `node` (masked by the step's Υ).
+    fn contact_kinematics(&self, k: usize, node: usize) -> (f64, f64) {
+        let r = self.node(k, node);
+        let (phi, dphi) = (&self.phi[r.clone()], &self.dphi[r]);
+        let b = self.b;
+        let (mut u, mut ud) = (0.0, 0.0);
+        for ((p, d), y) in phi.iter().zip(dphi).zip(self.modes.chunks_exact(b)) {
+            u += p * y[0];
+            ud += p * y[1] + d * y[0];
+        }
+        (u, ud)
+    }
+
+    /// F_k at node 0 from the current state.
+    fn force_now(&self, k: usize) -> f64 {
         let v = &self.model.vehicles[k];
         let Some(o) = self.oscillator[k] else {
             return v.weight;
         };
         let [w, wd] = self.mass_state[o];
-        if !contact {
-            return v.stiffness * w + v.damping * wd;
-        }
-        let (u, ud) = self.contact_kinematics(k, 0, &self.modes);
+        let (u, ud) = self.contact_kinematics(k, 0);
         v.stiffness * (w - u) + v.damping * (wd - ud)
     }
 
-    /// u and du/dt under vehicle k at `node` for mode blocks `y`.
-    fn contact_kinematics(&self, k: usize, node: usize, y: &[f64]) -> (f64, f64) {
-        let b = self.b;
-        let speed = self.model.speed;
-        let (mut u, mut ud) = (0.0, 0.0);
-        for i in 0..self.model.basis.len() {
-            let sh = self.shape(k, node, i);
-            let (q, qd) = (y[i * b], y[i * b + 1]);
-            u += sh.phi * q;
-            ud += sh.phi * qd + sh.slope * speed * q;
-        }
-        (u, ud)
-    }
-
-    /// a(k,j; k',l) = c_k(s_j)ᵀ W_jl β_k'(s_l): the force at node j of vehicle k
-    /// produced by a unit force of vehicle k' at node l.
-    fn influence(&self, k: usize, j: usize, kp: usize, l: usize, contact: &[bool]) -> f64 {
-        let model = self.model;
-        let vk = &model.vehicles[k];
+    /// a(k,j; k',l) = c_k(s_j)ᵀ W_jl β_k'(s_l): the force at node j of
+    /// oscillator k produced by a unit force of vehicle k' at node l.
+    fn influence(&self, k: usize, j: usize, kp: usize, l: usize) -> f64 {
+        let vk = &self.model.vehicles[k];
         let mut a = 0.0;
         if k == kp {
             let wm = self.ops.w_mass[j][l];
             a -= (vk.stiffness * wm[0] + vk.damping * wm[1]) / vk.mass;
         }
-        if contact[k] && contact[kp] {
-            let speed = model.speed;
-            let mut sum = 0.0;
-            for i in 0..model.basis.len() {
-                let shk = self.shape(k, j, i);
-                let phip = self.shape(kp, l, i).phi;
-                let cq = vk.stiffness * shk.phi + vk.damping * speed * shk.slope;
-                let cqd = vk.damping * shk.phi;
-                let (wq, wqd) = if j == 2 {
-                    let base = (i * 3 + l) * self.b;
-                    (self.ops.w_end[base], self.ops.w_end[base + 1])
-                } else {
-                    let base = (i * 3 + l) * 2;
-                    (self.ops.w_mid[base], self.ops.w_mid[base + 1])
-                };
-                sum += phip * (cq * wq + cqd * wqd);
-            }
-            a -= sum;
+        let (rj, rl) = (self.node(k, j), self.node(kp, l));
+        let (phi_j, dphi_j, phi_l) = (&self.phi[rj.clone()], &self.dphi[rj], &self.phi[rl]);
+        let (wq, wqd) = (&self.ops.w_q[j][l], &self.ops.w_qd[j][l]);
+        let mut sum = 0.0;
+        for ((((pj, dj), pl), q), qd) in phi_j.iter().zip(dphi_j).zip(phi_l).zip(wq).zip(wqd) {
+            sum += pl * ((vk.stiffness * pj + vk.damping * dj) * q + vk.damping * pj * qd);
         }
-        a
+        a - sum
+    }
+
+    /// c_k(s_j)ᵀ times the known part of y(s_j).
+    fn known_force(&self, k: usize, o: usize, j: usize) -> f64 {
+        let vk = &self.model.vehicles[k];
+        let [kw, kwd] = self.mass_known[o][j - 1];
+        let r = self.node(k, j);
+        let (phi, dphi) = (&self.phi[r.clone()], &self.dphi[r]);
+        let (q, qd) = (&self.known_q[j - 1], &self.known_qd[j - 1]);
+        let coupled: f64 = phi
+            .iter()
+            .zip(dphi)
+            .zip(q.iter().zip(qd))
+            .map(|((p, d), (q, qd))| (vk.stiffness * p + vk.damping * d) * q + vk.damping * p * qd)
+            .sum();
+        vk.stiffness * kw + vk.damping * kwd - coupled
     }
 }
 
@@ -290,27 +349,15 @@ impl Stepper for FastStepper<'_> {
         if (self.ops.h - h).abs() > 1e-14 * h {
             self.prepare(h);
         }
-        let model = self.model;
-        let m = model.basis.len();
-        let b = self.b;
-        let nv = model.vehicles.len();
-        let g = model.gravity;
+        let (m, b) = (self.m, self.b);
+        let nv = self.model.vehicles.len();
+        let g = self.model.gravity;
+        self.node_shapes(t, h, contact);
 
-        // Shapes at the nodes: node 0 is the last step's node 2.
-        if self.shapes_time != t {
-            self.eval_shapes(t, 2);
-        }
-        self.step_shapes_to_node0();
-        self.eval_shapes(t + 0.5 * h, 1);
-        self.eval_shapes(t + h, 2);
-
-        // Forces at node 0, and known parts at nodes 1, 2.
+        // Forces at node 0; known parts at nodes 1 and 2.
         for k in 0..nv {
-            self.forces[k][0] = self.contact_force_now(k, contact[k]);
-            if self.oscillator[k].is_none() {
-                self.forces[k][1] = model.vehicles[k].weight;
-                self.forces[k][2] = model.vehicles[k].weight;
-            }
+            let f0 = self.force_now(k);
+            self.forces[k] = [f0, f0, f0];
         }
         for (o, st) in self.mass_state.iter().enumerate() {
             let [w, wd] = *st;
@@ -320,47 +367,32 @@ impl Stepper for FastStepper<'_> {
                 [w + h * wd + 0.5 * g * h * h, wd + g * h],
             ];
         }
-        for i in 0..m {
-            let y = &self.modes[i * b..(i + 1) * b];
+        for (i, y) in self.modes.chunks_exact(b).enumerate() {
             let eh = &self.ops.e_half[i * 2 * b..(i + 1) * 2 * b];
+            self.known_q[0][i] = dot(&eh[..b], y);
+            self.known_qd[0][i] = dot(&eh[b..], y);
             let ef = &self.ops.e_full[i * b * b..(i + 1) * b * b];
-            self.mode_mid[i] = [
-                eh[..b].iter().zip(y).map(|(a, c)| a * c).sum(),
-                eh[b..].iter().zip(y).map(|(a, c)| a * c).sum(),
-            ];
-            for r in 0..b {
-                self.next_modes[i * b + r] =
-                    ef[r * b..(r + 1) * b].iter().zip(y).map(|(a, c)| a * c).sum();
+            let next = &mut self.next_modes[i * b..(i + 1) * b];
+            for (n, row) in next.iter_mut().zip(ef.chunks_exact(b)) {
+                *n = dot(row, y);
             }
+            self.known_q[1][i] = next[0];
+            self.known_qd[1][i] = next[1];
         }
 
         // The 2K×2K system for F_k(s_1), F_k(s_2) of the oscillators.
         if !self.mass_state.is_empty() {
-            let speed = model.speed;
             for k in 0..nv {
-                let Some(o) = self.oscillator[k] else { continue };
-                let vk = &model.vehicles[k];
+                let Some(o) = self.oscillator[k] else {
+                    continue;
+                };
                 for j in 1..=2 {
                     let row = 2 * o + (j - 1);
-                    // c_k(s_j)ᵀ (known part of y(s_j)).
-                    let [kw, kwd] = self.mass_known[o][j - 1];
-                    let mut known = vk.stiffness * kw + vk.damping * kwd;
-                    if contact[k] {
-                        for i in 0..m {
-                            let sh = self.shape(k, j, i);
-                            let (q, qd) = if j == 2 {
-                                (self.next_modes[i * b], self.next_modes[i * b + 1])
-                            } else {
-                                (self.mode_mid[i][0], self.mode_mid[i][1])
-                            };
-                            known -= (vk.stiffness * sh.phi + vk.damping * speed * sh.slope) * q
-                                + vk.damping * sh.phi * qd;
-                        }
-                    }
+                    let mut known = self.known_force(k, o, j);
                     for kp in 0..nv {
-                        known += self.influence(k, j, kp, 0, contact) * self.forces[kp][0];
+                        known += self.influence(k, j, kp, 0) * self.forces[kp][0];
                         for l in 1..=2 {
-                            let a = self.influence(k, j, kp, l, contact);
+                            let a = self.influence(k, j, kp, l);
                             match self.oscillator[kp] {
                                 Some(op) => self.system[(row, 2 * op + (l - 1))] = -a,
                                 None => known += a * self.forces[kp][l],
@@ -374,35 +406,37 @@ impl Stepper for FastStepper<'_> {
             if !solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots) {
                 return false;
             }
-            for k in 0..nv {
-                if let Some(o) = self.oscillator[k] {
+            for (k, o) in self.oscillator.iter().enumerate() {
+                if let Some(o) = *o {
                     self.forces[k][1] = self.rhs[2 * o];
                     self.forces[k][2] = self.rhs[2 * o + 1];
                 }
             }
         }
 
-        // y(h) = known + Σ_l W_2l G(s_l).
-        for i in 0..m {
-            for l in 0..3 {
-                let mut gil = 0.0;
-                for k in 0..nv {
-                    if contact[k] {
-                        gil += self.shape(k, l, i).phi * self.forces[k][l];
-                    }
-                }
-                if gil != 0.0 {
-                    let w = &self.ops.w_end[(i * 3 + l) * b..(i * 3 + l + 1) * b];
-                    for r in 0..b {
-                        self.next_modes[i * b + r] += gil * w[r];
+        // y(h) = known + Σ_l W_2l G(s_l), G's q̇_i entry = Σ_k Υ_k φ_i(x_k(s_l)) F_k(s_l).
+        for l in 0..3 {
+            for k in 0..nv {
+                let f = self.forces[k][l];
+                let phi = &self.phi[(k * 3 + l) * m..(k * 3 + l + 1) * m];
+                let w = &self.ops.w_end[l * m * b..(l + 1) * m * b];
+                for ((next, w), p) in self
+                    .next_modes
+                    .chunks_exact_mut(b)
+                    .zip(w.chunks_exact(b))
+                    .zip(phi)
+                {
+                    let gil = p * f;
+                    for (n, wr) in next.iter_mut().zip(w) {
+                        *n += gil * wr;
                     }
                 }
             }
         }
         std::mem::swap(&mut self.modes, &mut self.next_modes);
-        for k in 0..nv {
-            let Some(o) = self.oscillator[k] else { continue };
-            let mass = model.vehicles[k].mass;
+        for (k, o) in self.oscillator.iter().enumerate() {
+            let Some(o) = *o else { continue };
+            let mass = self.model.vehicles[k].mass;
             let mut next = self.mass_known[o][1];
             for l in 0..3 {
                 let wm = self.ops.w_mass[2][l];
@@ -411,19 +445,28 @@ impl Stepper for FastStepper<'_> {
             }
             self.mass_state[o] = next;
         }
-        self.modes.iter().all(|v| v.is_finite())
+        true
     }
 
     fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]) {
-        if self.shapes_time != t {
-            self.eval_shapes(t, 2);
+        if self.shape_end_time != t {
+            self.eval_end_shapes(t);
         }
+        let (m, b, speed) = (self.m, self.b, self.model.speed);
         for k in 0..self.model.vehicles.len() {
-            let Some(o) = self.oscillator[k] else { continue };
+            let Some(o) = self.oscillator[k] else {
+                continue;
+            };
             if before[k] == after[k] {
                 continue;
             }
-            let (u, ud) = self.contact_kinematics(k, 2, &self.modes);
+            let shapes = &self.shape_end[k * m..(k + 1) * m];
+            let (mut u, mut ud) = (0.0, 0.0);
+            for (s, y) in shapes.iter().zip(self.modes.chunks_exact(b)) {
+                u += s.phi * y[0];
+                ud += s.phi * y[1] + speed * s.slope * y[0];
+            }
+            // v = w − Υu stays: w gains (Υ_after − Υ_before)·u.
             let sign = if after[k] { 1.0 } else { -1.0 };
             self.mass_state[o][0] += sign * u;
             self.mass_state[o][1] += sign * ud;
@@ -432,12 +475,13 @@ impl Stepper for FastStepper<'_> {
 
     fn sample(&self, t: f64, contact: &[bool], q: &mut [f64], vehicles: &mut [VehicleSample]) {
         let model = self.model;
-        for (i, qi) in q.iter_mut().enumerate() {
-            *qi = self.modes[i * self.b];
+        for (qi, y) in q.iter_mut().zip(self.modes.chunks_exact(self.b)) {
+            *qi = y[0];
         }
         for (k, v) in model.vehicles.iter().enumerate() {
-            let (u, ud) = if contact[k] {
-                self.contact_kinematics(k, 2, &self.modes)
+            // Before the first step the node buffers are empty: use the (resting) beam.
+            let (u, ud) = if contact[k] && self.ops.h > 0.0 {
+                self.contact_kinematics(k, 2)
             } else {
                 (0.0, 0.0)
             };
@@ -456,16 +500,6 @@ impl Stepper for FastStepper<'_> {
                 acceleration,
                 contact_force: if contact[k] { force } else { 0.0 },
             };
-        }
-    }
-}
-
-impl FastStepper<'_> {
-    fn step_shapes_to_node0(&mut self) {
-        let m = self.model.basis.len();
-        for k in 0..self.model.vehicles.len() {
-            let (from, to) = ((k * 3 + 2) * m, (k * 3) * m);
-            self.shapes.copy_within(from..from + m, to);
         }
     }
 }

@@ -57,7 +57,10 @@ impl TimeGrid {
         let duration = model.duration;
         let mut breaks: Vec<f64> = vec![0.0, duration];
         for v in &model.vehicles {
-            for t in [v.offset / model.speed, (v.offset + model.length()) / model.speed] {
+            for t in [
+                v.offset / model.speed,
+                (v.offset + model.length()) / model.speed,
+            ] {
                 if t > 0.0 && t < duration {
                     breaks.push(t);
                 }

@@ -16,7 +16,7 @@ pub fn solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>, pivots: &mut [
                 p = i;
             }
         }
-        if !(best > 0.0) || !best.is_finite() {
+        if best == 0.0 || !best.is_finite() {
             return false;
         }
         pivots[k] = p;
@@ -25,14 +25,18 @@ pub fn solve_in_place(a: &mut DMatrix<f64>, b: &mut DVector<f64>, pivots: &mut [
             b.swap_rows(k, p);
         }
         let inv = 1.0 / a[(k, k)];
-        for i in k + 1..n {
-            a[(i, k)] *= inv;
+        // Column-major storage: column j is data[j·n .. (j+1)·n].
+        let data = a.as_mut_slice();
+        let (left, right) = data.split_at_mut((k + 1) * n);
+        let pivot_column = &mut left[k * n + k + 1..(k + 1) * n];
+        for v in pivot_column.iter_mut() {
+            *v *= inv;
         }
-        for j in k + 1..n {
-            let akj = a[(k, j)];
+        for column in right.chunks_exact_mut(n) {
+            let akj = column[k];
             if akj != 0.0 {
-                for i in k + 1..n {
-                    a[(i, j)] -= a[(i, k)] * akj;
+                for (v, l) in column[k + 1..].iter_mut().zip(pivot_column.iter()) {
+                    *v -= l * akj;
                 }
             }
         }

@@ -16,10 +16,10 @@ mod response;
 mod run;
 mod stepper;
 
-pub use grid::{rule_step, Segment, TimeGrid};
+pub use grid::{Segment, TimeGrid, rule_step};
 pub use model::{BranchRate, DynamicModel, Method, ModeParameters, VehicleModel};
-pub use response::{History, Peaks, VehicleSample, SPAN_POINTS};
+pub use response::{History, Peaks, SPAN_POINTS, VehicleSample};
 pub use run::{
-    plan_grid, run_scenario, simulate, Control, Methods, RunOptions, RunReport, RunResult,
-    RunSummary, ScenarioRun, Scheme, DEFAULT_MAX_STEPS,
+    Control, DEFAULT_MAX_STEPS, Methods, RunOptions, RunReport, RunResult, RunSummary, ScenarioRun,
+    Scheme, plan_grid, run_scenario, simulate,
 };

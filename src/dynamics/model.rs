@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::modal::{mse_mode, ModalBasis};
+use crate::modal::{ModalBasis, mse_mode};
 use crate::model::{Scenario, VehicleKind};
 
 /// Which model of the foundation's damping.

@@ -22,7 +22,8 @@ pub struct PhiWorkspace {
     coefficients: Vec<f64>,
 }
 
-const TAYLOR_TOLERANCE: f64 = 1e-18;
+/// Half the double-precision unit roundoff, 2⁻⁵⁴.
+const TAYLOR_TOLERANCE: f64 = 5.6e-17;
 const MAX_DEGREE: usize = 40;
 
 fn factorial(k: usize) -> f64 {
@@ -39,7 +40,9 @@ fn ps_cost(p: usize) -> (usize, usize) {
 /// Smallest Taylor degree p with ‖Y‖^{p+1}/(p+1+K)! below the tolerance.
 fn taylor_degree(norm: f64, k_max: usize) -> usize {
     (1..MAX_DEGREE)
-        .find(|&p| norm.powi(p as i32 + 1) / factorial(p + 1 + k_max) < TAYLOR_TOLERANCE)
+        .find(|&p| {
+            norm.powi(p as i32 + 1) / factorial(p + 1 + k_max) < TAYLOR_TOLERANCE / factorial(k_max)
+        })
         .unwrap_or(MAX_DEGREE)
 }
 
@@ -52,7 +55,8 @@ fn add_scaled(target: &mut DMatrix<f64>, a: f64, source: &DMatrix<f64>) {
 
 /// Maximum absolute column sum.
 fn norm1(x: &DMatrix<f64>) -> f64 {
-    x.column_iter()
+    x.as_slice()
+        .chunks_exact(x.nrows().max(1))
         .map(|c| c.iter().map(|v| v.abs()).sum::<f64>())
         .fold(0.0, f64::max)
 }
@@ -122,7 +126,7 @@ impl PhiWorkspace {
             if chunk + 1 < chunks {
                 // target ← target · Y^q
                 self.temp.gemm(1.0, target, &self.powers[q], 0.0);
-                target.copy_from(&self.temp);
+                std::mem::swap(target, &mut self.temp);
             }
             for r in 0..q {
                 let j = chunk * q + r;
@@ -147,15 +151,15 @@ impl PhiWorkspace {
             for k in (1..=k_max).rev() {
                 let (lo, hi) = self.phi.split_at_mut(k);
                 self.temp.gemm(1.0, &lo[0], &hi[0], 0.0);
-                for j in 1..=k {
-                    let m = if j == k { &hi[0] } else { &lo[j] };
+                for (j, m) in lo.iter().enumerate().skip(1) {
                     add_scaled(&mut self.temp, 1.0 / factorial(k - j), m);
                 }
-                hi[0].copy_from(&self.temp);
-                hi[0].scale_mut(0.5f64.powi(k as i32));
+                add_scaled(&mut self.temp, 1.0, &hi[0]);
+                self.temp.scale_mut(0.5f64.powi(k as i32));
+                std::mem::swap(&mut hi[0], &mut self.temp);
             }
             self.temp.gemm(1.0, &self.phi[0], &self.phi[0], 0.0);
-            self.phi[0].copy_from(&self.temp);
+            std::mem::swap(&mut self.phi[0], &mut self.temp);
         }
     }
 }

@@ -40,6 +40,9 @@ pub struct ReferenceStepper<'a> {
     d_start: DMatrix<f64>,
     d_mid: DMatrix<f64>,
     d_end: DMatrix<f64>,
+    /// D(t_{n+1}) of the last step and the (time, window) it is for.
+    d_end_saved: DMatrix<f64>,
+    end_at: Option<(u64, u64)>,
     f_start: DVector<f64>,
     f_end: DVector<f64>,
     f_scratch: DVector<f64>,
@@ -102,6 +105,8 @@ impl<'a> ReferenceStepper<'a> {
             d_start: DMatrix::zeros(n, n),
             d_mid: DMatrix::zeros(n, n),
             d_end: DMatrix::zeros(n, n),
+            d_end_saved: DMatrix::zeros(n, n),
+            end_at: None,
             f_start: DVector::zeros(n),
             f_end: DVector::zeros(n),
             f_scratch: DVector::zeros(n),
@@ -114,7 +119,6 @@ impl<'a> ReferenceStepper<'a> {
             shapes: vec![vec![ShapeValues::default(); m]; model.vehicles.len()],
         }
     }
-
 
     /// D̃(t) and f̃(t) (scaled) with the window flags `contact`.
     fn assemble(
@@ -130,8 +134,8 @@ impl<'a> ReferenceStepper<'a> {
         let scale = &layout.scale;
         let nb = model.branches.len();
         let speed = model.speed;
-        d.fill(0.0);
-        f.fill(0.0);
+        d.as_mut_slice().fill(0.0);
+        f.as_mut_slice().fill(0.0);
         for (k, s) in shapes.iter_mut().enumerate() {
             if contact[k] {
                 model.basis.eval_into(model.position(k, t), s);
@@ -204,15 +208,45 @@ impl<'a> ReferenceStepper<'a> {
         }
         // Similarity scaling D̃ = S D S⁻¹, f̃ = S f.
         let n = scale.len();
-        for c in 0..n {
-            let inv = 1.0 / scale[c];
-            for r in 0..n {
-                let e = d[(r, c)];
-                if e != 0.0 {
-                    d[(r, c)] = e * scale[r] * inv;
+        for (column, s_c) in d.as_mut_slice().chunks_exact_mut(n).zip(scale) {
+            let inv = 1.0 / s_c;
+            for (e, s_r) in column.iter_mut().zip(scale) {
+                *e *= s_r * inv;
+            }
+        }
+        for (e, s) in f.as_mut_slice().iter_mut().zip(scale) {
+            *e *= s;
+        }
+    }
+}
+
+/// The window flags as a bit set (up to 64 vehicles; the limit is lower).
+fn contact_key(contact: &[bool]) -> u64 {
+    contact
+        .iter()
+        .enumerate()
+        .fold(0, |k, (i, &c)| k | (u64::from(c) << i))
+}
+
+/// out = a · X · S for a dense X and an S that is mostly zeros (here the
+/// change of D over half a step: the oscillator rows and columns only). The
+/// same product as a dense gemm, skipping the zero terms.
+fn sparse_product(out: &mut DMatrix<f64>, a: f64, x: &DMatrix<f64>, s: &DMatrix<f64>) {
+    let n = x.nrows();
+    out.as_mut_slice().fill(0.0);
+    let xs = x.as_slice();
+    for (out_col, s_col) in out
+        .as_mut_slice()
+        .chunks_exact_mut(n)
+        .zip(s.as_slice().chunks_exact(n))
+    {
+        for (r, &src) in s_col.iter().enumerate() {
+            if src != 0.0 {
+                let k = a * src;
+                for (o, xv) in out_col.iter_mut().zip(&xs[r * n..(r + 1) * n]) {
+                    *o += k * xv;
                 }
             }
-            f[c] *= scale[c];
         }
     }
 }
@@ -220,8 +254,22 @@ impl<'a> ReferenceStepper<'a> {
 impl Stepper for ReferenceStepper<'_> {
     fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
         let (l, m, sh) = (&self.layout, self.model, &mut self.shapes);
-        Self::assemble(l, m, sh, t, contact, &mut self.d_start, &mut self.f_start);
-        Self::assemble(l, m, sh, t + 0.5 * h, contact, &mut self.d_mid, &mut self.f_scratch);
+        // D(t_n) is the last step's D(t_{n+1}) unless the window changed in between.
+        if self.end_at == Some((t.to_bits(), contact_key(contact))) {
+            std::mem::swap(&mut self.d_start, &mut self.d_end_saved);
+            std::mem::swap(&mut self.f_start, &mut self.f_end);
+        } else {
+            Self::assemble(l, m, sh, t, contact, &mut self.d_start, &mut self.f_start);
+        }
+        Self::assemble(
+            l,
+            m,
+            sh,
+            t + 0.5 * h,
+            contact,
+            &mut self.d_mid,
+            &mut self.f_scratch,
+        );
         Self::assemble(l, m, sh, t + h, contact, &mut self.d_end, &mut self.f_end);
 
         self.x.copy_from(&self.d_mid);
@@ -240,9 +288,11 @@ impl Stepper for ReferenceStepper<'_> {
         self.rhs.gemv(h, phi1, &self.w, 1.0);
         self.rhs.gemv(-h, phi2, &self.w, 1.0);
         self.rhs.gemv(h, phi2, &self.f_end, 1.0);
-        // (I − Γ1 [D(t_{n+1}) − D_n]) z_{n+1} = rhs
+        // (I − Γ1 [D(t_{n+1}) − D_n]) z_{n+1} = rhs. D(t_{n+1}) is kept for the next step.
+        self.d_end_saved.copy_from(&self.d_end);
+        self.end_at = Some(((t + h).to_bits(), contact_key(contact)));
         self.d_end -= &self.d_mid;
-        self.system.gemm(-h, phi2, &self.d_end, 0.0);
+        sparse_product(&mut self.system, -h, phi2, &self.d_end);
         for i in 0..self.n {
             self.system[(i, i)] += 1.0;
         }

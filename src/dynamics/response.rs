@@ -1,6 +1,7 @@
 //! What a run records: peaks accumulated while stepping (memory independent
 //! of the run's length) and, only when asked, time histories.
 
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use super::model::DynamicModel;
@@ -8,6 +9,10 @@ use crate::error::{Error, Result};
 
 /// Points along the span where the beam's displacement peak is sought.
 pub const SPAN_POINTS: usize = 201;
+
+/// Instants whose span displacements are computed together, as one matrix
+/// product (Φ of the span points × a block of modal displacements).
+const BATCH: usize = 64;
 
 /// A displacement beyond this many spans, or an acceleration beyond this many
 /// g, is taken as a numerical explosion, not physics.
@@ -82,8 +87,14 @@ impl History {
 #[derive(Debug, Clone)]
 pub struct Recorder {
     modes: usize,
-    /// φ_i at the span points, row-major (point × mode).
-    span_table: Vec<f64>,
+    /// φ_i(x_j): span point × mode.
+    span_table: DMatrix<f64>,
+    /// Modal displacements of the pending instants, mode × instant.
+    pending: DMatrix<f64>,
+    /// (step, t) of the pending instants.
+    pending_at: Vec<(usize, f64)>,
+    /// u at the span points for the pending instants.
+    span_values: DMatrix<f64>,
     midspan: Vec<f64>,
     length: f64,
     gravity: f64,
@@ -98,11 +109,12 @@ impl Recorder {
     pub fn new(model: &DynamicModel, history_capacity: Option<usize>) -> Recorder {
         let m = model.basis.len();
         let l = model.length();
-        let mut span_table = Vec::with_capacity(SPAN_POINTS * m);
-        for j in 0..SPAN_POINTS {
-            let x = l * j as f64 / (SPAN_POINTS - 1) as f64;
-            span_table.extend(model.basis.modes.iter().map(|md| md.shape.eval(x).phi));
-        }
+        let span_table = DMatrix::from_fn(SPAN_POINTS, m, |j, i| {
+            model.basis.modes[i]
+                .shape
+                .eval(l * j as f64 / (SPAN_POINTS - 1) as f64)
+                .phi
+        });
         let midspan = model
             .basis
             .modes
@@ -123,9 +135,12 @@ impl Recorder {
         Recorder {
             modes: m,
             span_table,
+            pending: DMatrix::zeros(m, BATCH),
+            pending_at: Vec::with_capacity(BATCH),
             midspan,
             length: l,
             gravity: model.gravity,
+            span_values: DMatrix::zeros(SPAN_POINTS, BATCH),
             peaks: Peaks {
                 oscillator_acceleration_peak: any_oscillator.then_some(0.0),
                 ..Peaks::default()
@@ -135,37 +150,40 @@ impl Recorder {
     }
 
     /// Record the instant `t` (end of step `step`) with modal displacements `q`.
-    pub fn record(&mut self, step: usize, t: f64, q: &[f64], vehicles: &[VehicleSample]) -> Result<()> {
+    pub fn record(
+        &mut self,
+        step: usize,
+        t: f64,
+        q: &[f64],
+        vehicles: &[VehicleSample],
+    ) -> Result<()> {
         let m = self.modes;
-        let mut beam_peak = 0.0f64;
-        for row in self.span_table.chunks_exact(m) {
-            let u: f64 = row.iter().zip(q).map(|(a, b)| a * b).sum();
-            beam_peak = beam_peak.max(u.abs());
-        }
         let midspan: f64 = self.midspan.iter().zip(q).map(|(a, b)| a * b).sum();
-        if !(beam_peak.is_finite() && midspan.is_finite()) {
+        if !midspan.is_finite() || q.iter().any(|v| !v.is_finite()) {
             return Err(fault(step, t, "the beam displacement is not finite"));
         }
-        if beam_peak > EXPLOSION_SPANS * self.length {
-            return Err(fault(
-                step,
-                t,
-                &format!("the beam displacement reached {beam_peak:.3e} m: the state is exploding"),
-            ));
+        let column = self.pending_at.len();
+        self.pending.column_mut(column).copy_from_slice(&q[..m]);
+        self.pending_at.push((step, t));
+        if self.pending_at.len() == BATCH {
+            self.flush()?;
         }
         let p = &mut self.peaks;
-        p.beam_displacement_peak = p.beam_displacement_peak.max(beam_peak);
         p.midspan_displacement_peak = p.midspan_displacement_peak.max(midspan.abs());
         for v in vehicles {
             if v.in_contact {
-                p.contact_displacement_peak = p.contact_displacement_peak.max(v.contact_displacement.abs());
+                p.contact_displacement_peak = p
+                    .contact_displacement_peak
+                    .max(v.contact_displacement.abs());
             }
             if let Some(a) = v.acceleration {
                 if !a.is_finite() || a.abs() > EXPLOSION_G * self.gravity {
                     return Err(fault(
                         step,
                         t,
-                        &format!("the vehicle acceleration is {a:.3e} m/s²: the state is exploding"),
+                        &format!(
+                            "the vehicle acceleration is {a:.3e} m/s²: the state is exploding"
+                        ),
                     ));
                 }
                 let peak = p.oscillator_acceleration_peak.get_or_insert(0.0);
@@ -184,6 +202,59 @@ impl Recorder {
         }
         Ok(())
     }
+}
+
+impl Recorder {
+    /// Fold the pending instants into the beam peak: U = Φ Q, then max |U|.
+    fn flush(&mut self) -> Result<()> {
+        let n = self.pending_at.len();
+        if n == 0 {
+            return Ok(());
+        }
+        self.span_values
+            .gemm(1.0, &self.span_table, &self.pending, 0.0);
+        let columns = self.span_values.as_slice().chunks_exact(SPAN_POINTS);
+        for (column, &(step, t)) in columns.zip(&self.pending_at) {
+            let peak = max_abs(column);
+            if peak > EXPLOSION_SPANS * self.length {
+                return Err(fault(
+                    step,
+                    t,
+                    &format!("the beam displacement reached {peak:.3e} m: the state is exploding"),
+                ));
+            }
+            self.peaks.beam_displacement_peak = self.peaks.beam_displacement_peak.max(peak);
+        }
+        self.pending_at.clear();
+        Ok(())
+    }
+
+    /// Fold in what is pending and give the peaks and histories.
+    pub fn finish(mut self) -> Result<(Peaks, Option<History>)> {
+        self.flush()?;
+        Ok((self.peaks, self.history))
+    }
+}
+
+/// max |v| over a slice (NaN is caught before: every q is checked finite),
+/// with four independent lanes so the loop pipelines.
+fn max_abs(values: &[f64]) -> f64 {
+    let mut lanes = [0.0f64; 4];
+    let chunks = values.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (l, v) in lanes.iter_mut().zip(c) {
+            let a = v.abs();
+            if a > *l {
+                *l = a;
+            }
+        }
+    }
+    let mut m = lanes.iter().copied().fold(0.0, f64::max);
+    for v in rest {
+        m = m.max(v.abs());
+    }
+    m
 }
 
 fn fault(step: usize, time: f64, what: &str) -> Error {

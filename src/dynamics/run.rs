@@ -8,7 +8,7 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use super::fast::FastStepper;
-use super::grid::{rule_step, TimeGrid};
+use super::grid::{TimeGrid, rule_step};
 use super::model::{DynamicModel, Method};
 use super::reference::ReferenceStepper;
 use super::response::{History, Peaks, Recorder, VehicleSample};
@@ -97,7 +97,10 @@ pub fn plan_grid(scenario: &Scenario, exact: &DynamicModel, max_steps: usize) ->
     if needed > max_steps as f64 {
         return Err(Error::Budget {
             what: "time steps".into(),
-            needed: format!("{needed:.0} (window {:.4} s, step {dt:.3e} s)", exact.duration),
+            needed: format!(
+                "{needed:.0} (window {:.4} s, step {dt:.3e} s)",
+                exact.duration
+            ),
             limit: max_steps.to_string(),
             hint: "; raise it with --max-steps, or shorten the window, or use fewer modes".into(),
         });
@@ -168,7 +171,7 @@ pub fn simulate(
             };
             stepper.sample(t_end, &contact, &mut q, &mut samples);
             recorder.record(done, t_end, &q, &samples)?;
-            if done % report_every == 0 {
+            if done.is_multiple_of(report_every) {
                 if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return Err(Error::Cancelled);
                 }
@@ -178,14 +181,15 @@ pub fn simulate(
             }
         }
     }
+    let (peaks, history) = recorder.finish()?;
     Ok(RunResult {
         method: model.method,
         scheme: options.scheme,
-        peaks: recorder.peaks,
+        peaks,
         steps,
         dt: grid.max_step(),
         elapsed_ms: started.elapsed().as_secs_f64() * 1e3,
-        history: recorder.history,
+        history,
     })
 }
 
@@ -224,7 +228,9 @@ impl RunSummary {
             midspan_displacement_peak: p.midspan_displacement_peak,
             oscillator_acceleration_peak: p.oscillator_acceleration_peak,
             beam_displacement_peak_dimensionless: p.beam_displacement_peak / scales.length,
-            oscillator_acceleration_peak_dimensionless: p.oscillator_acceleration_peak.map(|a| a / gravity),
+            oscillator_acceleration_peak_dimensionless: p
+                .oscillator_acceleration_peak
+                .map(|a| a / gravity),
             steps: result.steps,
             dt: result.dt,
             elapsed_ms: result.elapsed_ms,
@@ -306,7 +312,9 @@ pub fn run_scenario(
     for (idx, &method) in methods.list().iter().enumerate() {
         let model = match method {
             Method::Exact => exact_model.clone(),
-            Method::Mse => DynamicModel::with_basis(scenario, Method::Mse, exact_model.basis.clone()),
+            Method::Mse => {
+                DynamicModel::with_basis(scenario, Method::Mse, exact_model.basis.clone())
+            }
         };
         let scaled = |f: f64| (idx as f64 + f) / count;
         let progress_fn = control.progress;

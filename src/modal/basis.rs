@@ -80,7 +80,24 @@ impl ModalBasis {
     }
 
     /// φ_i, φ′_i, φ″_i of every mode at `x`, written into `out` (len ≥ m).
+    /// Simply-supported shapes sin(iπx/L) come from one sin/cos and the
+    /// angle-addition recurrence (rounding grows like i·ε).
     pub fn eval_into(&self, x: f64, out: &mut [ShapeValues]) {
+        if self.boundary == Boundary::SimplySupported {
+            let (s1, c1) = (std::f64::consts::PI * x / self.length).sin_cos();
+            let (mut s, mut c) = (s1, c1);
+            for (o, m) in out.iter_mut().zip(&self.modes) {
+                let beta = m.gamma / self.length;
+                let a = m.shape.amplitude;
+                *o = ShapeValues {
+                    phi: a * s,
+                    slope: a * beta * c,
+                    curvature: -a * beta * beta * s,
+                };
+                (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+            }
+            return;
+        }
         for (o, m) in out.iter_mut().zip(&self.modes) {
             *o = m.shape.eval(x);
         }

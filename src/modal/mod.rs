@@ -7,7 +7,7 @@ pub mod quadrature;
 mod shape;
 mod table;
 
-pub use basis::{Mode, ModalBasis};
-pub use mse::{mse_mode, MseMode};
-pub use shape::{elastic_root, ModeShape, ShapeValues};
-pub use table::{mode_table, ModeRow};
+pub use basis::{ModalBasis, Mode};
+pub use mse::{MseMode, mse_mode};
+pub use shape::{ModeShape, ShapeValues, elastic_root};
+pub use table::{ModeRow, mode_table};

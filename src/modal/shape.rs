@@ -151,7 +151,9 @@ impl ModeShape {
                 let (s, c) = (beta * x).sin_cos();
                 v(s, beta * c, -beta * beta * s)
             }
-            Form::Clamped { sigma, r } | Form::Free { sigma, r } | Form::Cantilever { sigma, r } => {
+            Form::Clamped { sigma, r }
+            | Form::Free { sigma, r }
+            | Form::Cantilever { sigma, r } => {
                 let (s, c) = (beta * x).sin_cos();
                 let e0 = 0.5 * (1.0 + sigma) * (-beta * x).exp();
                 let e1 = r * (-beta * (l - x)).exp();

@@ -66,15 +66,33 @@ pub struct PiGroups {
 
 /// The keys `pi1` … `pi9`, with what each one sets.
 pub const PI_KEYS: [(&str, &str); 9] = [
-    ("pi1", "span L_b/L0 (sets beam.length, keeps the travel time)"),
+    (
+        "pi1",
+        "span L_b/L0 (sets beam.length, keeps the travel time)",
+    ),
     ("pi2", "beam damping ratio (sets beam.damping_ratio)"),
     ("pi3", "vehicle mass m_v/M0 (sets oscillator.mass)"),
-    ("pi4", "vehicle frequency ω_v T0 (sets oscillator.frequency)"),
-    ("pi5", "vehicle damping ratio (sets oscillator.damping_ratio)"),
+    (
+        "pi4",
+        "vehicle frequency ω_v T0 (sets oscillator.frequency)",
+    ),
+    (
+        "pi5",
+        "vehicle damping ratio (sets oscillator.damping_ratio)",
+    ),
     ("pi6", "travel time T_tr/T0 (sets transit.speed)"),
-    ("pi7", "equilibrium modulus K0 L0 T0²/M0 (sets foundation.equilibrium_modulus)"),
-    ("pi8", "first branch stiffness K1 L0 T0²/M0 (sets foundation.maxwell[0].stiffness)"),
-    ("pi9", "first branch relaxation time τ1/T0 (sets foundation.maxwell[0].relaxation_time)"),
+    (
+        "pi7",
+        "equilibrium modulus K0 L0 T0²/M0 (sets foundation.equilibrium_modulus)",
+    ),
+    (
+        "pi8",
+        "first branch stiffness K1 L0 T0²/M0 (sets foundation.maxwell[0].stiffness)",
+    ),
+    (
+        "pi9",
+        "first branch relaxation time τ1/T0 (sets foundation.maxwell[0].relaxation_time)",
+    ),
 ];
 
 impl PiGroups {

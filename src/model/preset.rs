@@ -14,9 +14,18 @@ pub const DEFAULT_PRESET: &str = "uic60-soft";
 /// The presets compiled into the binary: (name, TOML text).
 pub const EMBEDDED: [(&str, &str); 5] = [
     ("uic60-soft", include_str!("../../presets/uic60-soft.toml")),
-    ("uic60-stiff", include_str!("../../presets/uic60-stiff.toml")),
-    ("uic60-clamped", include_str!("../../presets/uic60-clamped.toml")),
-    ("moving-force", include_str!("../../presets/moving-force.toml")),
+    (
+        "uic60-stiff",
+        include_str!("../../presets/uic60-stiff.toml"),
+    ),
+    (
+        "uic60-clamped",
+        include_str!("../../presets/uic60-clamped.toml"),
+    ),
+    (
+        "moving-force",
+        include_str!("../../presets/moving-force.toml"),
+    ),
     ("two-bogies", include_str!("../../presets/two-bogies.toml")),
 ];
 
@@ -73,18 +82,18 @@ fn describe_toml_error(text: &str, e: &toml::de::Error) -> String {
 fn unknown_field_hint(message: &str) -> Option<String> {
     let rest = message.strip_prefix("unknown field `")?;
     let (unknown, expected) = rest.split_once('`')?;
-    let candidates: Vec<&str> = expected
-        .split('`')
-        .skip(1)
-        .step_by(2)
-        .collect::<Vec<_>>();
+    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect::<Vec<_>>();
     did_you_mean(unknown, &candidates).map(|s| format!(" (did you mean `{s}`?)"))
 }
 
 /// The directory holding the user's presets: `$RAILVIB_CONFIG_DIR/presets`,
 /// else `$XDG_CONFIG_HOME/railvib/presets`, else `~/.config/railvib/presets`.
 pub fn user_preset_dir() -> Option<PathBuf> {
-    let var = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty()).map(PathBuf::from);
+    let var = |k: &str| {
+        std::env::var_os(k)
+            .filter(|v| !v.is_empty())
+            .map(PathBuf::from)
+    };
     let base = var("RAILVIB_CONFIG_DIR")
         .or_else(|| var("XDG_CONFIG_HOME").map(|p| p.join("railvib")))
         .or_else(|| var("HOME").map(|p| p.join(".config").join("railvib")))?;
@@ -123,7 +132,11 @@ fn list_user_presets() -> Result<Vec<PresetEntry>> {
         if path.extension().and_then(|e| e.to_str()) != Some("toml") {
             continue;
         }
-        let Some(name) = path.file_stem().and_then(|s| s.to_str()).map(str::to_string) else {
+        let Some(name) = path
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .map(str::to_string)
+        else {
             continue;
         };
         let description = match fs::read_to_string(&path)

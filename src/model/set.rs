@@ -2,7 +2,7 @@
 //! (`oscillator.mass=500`, `beam.boundary=clamped-clamped`,
 //! `foundation.maxwell[0].relaxation_time=0.01`) or one Π group (`pi3=0.2`).
 
-use super::pi::{pi_index, set_pi, PI_KEYS};
+use super::pi::{PI_KEYS, pi_index, set_pi};
 use super::scenario::{Boundary, Scenario, VehicleKind};
 use super::suggest::did_you_mean;
 use crate::error::{Error, Result};
@@ -66,9 +66,9 @@ pub fn split_assignment(text: &str) -> Result<(&str, &str)> {
 
 /// Parse a number for `key`: finite, no NaN or infinity.
 pub fn parse_number(key: &str, value: &str) -> Result<f64> {
-    let v: f64 = value.parse().map_err(|_| {
-        Error::invalid(key, format!("{value:?}"), "a number, e.g. 500 or 1.2e-3")
-    })?;
+    let v: f64 = value
+        .parse()
+        .map_err(|_| Error::invalid(key, format!("{value:?}"), "a number, e.g. 500 or 1.2e-3"))?;
     if v.is_finite() {
         Ok(v)
     } else {
@@ -154,9 +154,8 @@ pub fn apply_key(scenario: &mut Scenario, key: &str, value: &str) -> Result<()> 
         "beam.length" => scenario.beam.length = num()?,
         "beam.damping_ratio" => scenario.beam.damping_ratio = num()?,
         "beam.boundary" => {
-            scenario.beam.boundary = Boundary::parse(value).ok_or_else(|| {
-                Error::invalid(key, format!("{value:?}"), Boundary::allowed())
-            })?
+            scenario.beam.boundary = Boundary::parse(value)
+                .ok_or_else(|| Error::invalid(key, format!("{value:?}"), Boundary::allowed()))?
         }
         "foundation.equilibrium_modulus" => scenario.foundation.equilibrium_modulus = num()?,
         "oscillator.kind" => scenario.oscillator.kind = parse_kind(key, value)?,
@@ -292,7 +291,7 @@ pub fn get_number(scenario: &Scenario, key: &str) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::preset::{load_preset, DEFAULT_PRESET};
+    use crate::model::preset::{DEFAULT_PRESET, load_preset};
 
     #[test]
     fn pi3_round_trips_through_the_mass() {

@@ -4,10 +4,10 @@
 //! are both built from these.
 
 use super::figure::{LineStyle, Panel, Series};
-use super::sweep::{run_points, scenarios_for, set_number, PeakPoint, SweepControl};
+use super::sweep::{PeakPoint, SweepControl, run_points, scenarios_for, set_number};
 use crate::dynamics::{Methods, RunOptions};
 use crate::error::Result;
-use crate::modal::{mode_table, ModalBasis};
+use crate::modal::{ModalBasis, mode_table};
 use crate::model::{Boundary, Scenario};
 
 const DIMENSIONLESS: &str = "(dimensionless)";
@@ -24,8 +24,13 @@ pub fn mode_shapes(base: &Scenario, boundaries: &[Boundary], count: usize) -> Pa
     for (bi, &b) in boundaries.iter().enumerate() {
         let basis = ModalBasis::new(base, b, count);
         for m in &basis.modes {
-            let x: Vec<f64> = (0..SHAPE_POINTS).map(|j| j as f64 / (SHAPE_POINTS - 1) as f64).collect();
-            let y = x.iter().map(|&xi| m.shape.eval(xi * l).phi * mass.sqrt()).collect();
+            let x: Vec<f64> = (0..SHAPE_POINTS)
+                .map(|j| j as f64 / (SHAPE_POINTS - 1) as f64)
+                .collect();
+            let y = x
+                .iter()
+                .map(|&xi| m.shape.eval(xi * l).phi * mass.sqrt())
+                .collect();
             series.push(Series {
                 label: format!("{} mode {} (γ = {:.4})", b.short(), m.index, m.gamma),
                 x,
@@ -77,7 +82,10 @@ pub fn modal_panels(
         let mut base = v.scenario.clone();
         base.analysis.modes = count;
         let scenarios = scenarios_for(&base, values, &|s, x| set_number(s, key, x))?;
-        let tables: Vec<_> = scenarios.iter().map(|s| mode_table(s, &ModalBasis::of(s))).collect();
+        let tables: Vec<_> = scenarios
+            .iter()
+            .map(|s| mode_table(s, &ModalBasis::of(s)))
+            .collect();
         for i in 0..count {
             let curve = |f: &dyn Fn(&crate::modal::ModeRow) -> f64| Series {
                 label: format!("{} mode {}", v.label, i + 1),
@@ -100,7 +108,11 @@ pub fn modal_panels(
     };
     Ok([
         panel("Modal frequencies ω_i T0", "ω_i T0 (dimensionless)", omega),
-        panel("MSE frequencies ω̃_i T0", "ω̃_i T0 (dimensionless)", mse_omega),
+        panel(
+            "MSE frequencies ω̃_i T0",
+            "ω̃_i T0 (dimensionless)",
+            mse_omega,
+        ),
         panel("MSE damping ratios ζ̃_i", "ζ̃_i (dimensionless)", zeta),
     ])
 }
@@ -119,7 +131,14 @@ pub fn peak_panels(
     control: SweepControl<'_>,
 ) -> Result<(Vec<PeakPoint>, [Panel; 2])> {
     let scenarios = scenarios_for(base, values, apply)?;
-    let points = run_points(&scenarios, values, Methods::Both, options, max_total_steps, control)?;
+    let points = run_points(
+        &scenarios,
+        values,
+        Methods::Both,
+        options,
+        max_total_steps,
+        control,
+    )?;
     Ok((points.clone(), peak_panels_of(&points, x_label, x_log)))
 }
 
@@ -147,8 +166,10 @@ pub fn peak_panels_of(points: &[PeakPoint], x_label: &str, x_log: bool) -> [Pane
     });
     let accel = pick(&|p| {
         [
-            p.exact.and_then(|r| r.oscillator_acceleration_peak_dimensionless),
-            p.mse.and_then(|r| r.oscillator_acceleration_peak_dimensionless),
+            p.exact
+                .and_then(|r| r.oscillator_acceleration_peak_dimensionless),
+            p.mse
+                .and_then(|r| r.oscillator_acceleration_peak_dimensionless),
         ]
     });
     [

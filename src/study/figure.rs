@@ -78,7 +78,11 @@ impl Study {
         for p in &self.panels {
             for s in &p.series {
                 for (x, y) in s.x.iter().zip(&s.y) {
-                    out.push_str(&format!("{},{},{x:e},{y:e}\n", csv_field(&p.title), csv_field(&s.label)));
+                    out.push_str(&format!(
+                        "{},{},{x:e},{y:e}\n",
+                        csv_field(&p.title),
+                        csv_field(&s.label)
+                    ));
                 }
             }
         }

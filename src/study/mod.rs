@@ -8,9 +8,9 @@ mod svg;
 pub mod sweep;
 
 pub use figure::{LineStyle, Panel, Series, Study};
-pub use paper::{study, Figure};
+pub use paper::{Figure, study};
 pub use svg::study_svg;
 pub use sweep::{
-    sweep_modes, sweep_peaks, ModePoint, ModeSweep, PeakPoint, PeakSweep, SweepControl, SweepSpec,
-    DEFAULT_MAX_SWEEP_STEPS,
+    DEFAULT_MAX_SWEEP_STEPS, ModePoint, ModeSweep, PeakPoint, PeakSweep, SweepControl, SweepSpec,
+    sweep_modes, sweep_peaks,
 };

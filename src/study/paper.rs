@@ -4,9 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::charts::{modal_panels, mode_shapes, peak_panels, Variant};
+use super::charts::{Variant, modal_panels, mode_shapes, peak_panels};
 use super::figure::Study;
-use super::sweep::{set_number, SweepControl, SweepSpec};
+use super::sweep::{SweepControl, SweepSpec, set_number};
 use crate::dynamics::RunOptions;
 use crate::error::{Error, Result};
 use crate::model::pi::set_pi;
@@ -60,9 +60,16 @@ impl Figure {
 
     /// Parse "fig4" … "fig10".
     pub fn parse(name: &str) -> Result<Figure> {
-        Figure::ALL.into_iter().find(|f| f.name() == name).ok_or_else(|| {
-            Error::invalid("study", format!("{name:?}"), "one of fig4, fig5, fig6, fig7, fig8, fig9, fig10")
-        })
+        Figure::ALL
+            .into_iter()
+            .find(|f| f.name() == name)
+            .ok_or_else(|| {
+                Error::invalid(
+                    "study",
+                    format!("{name:?}"),
+                    "one of fig4, fig5, fig6, fig7, fig8, fig9, fig10",
+                )
+            })
     }
 }
 
@@ -114,17 +121,37 @@ fn range(param: &str, (from, to): (f64, f64), points: usize, log: bool) -> Resul
 }
 
 /// Compute a figure (peak studies run in parallel, with `options`' scheme).
-pub fn study(figure: Figure, options: &RunOptions, max_total_steps: usize, control: SweepControl<'_>) -> Result<Study> {
+pub fn study(
+    figure: Figure,
+    options: &RunOptions,
+    max_total_steps: usize,
+    control: SweepControl<'_>,
+) -> Result<Study> {
     let base = paper_case();
-    let peaks = |apply: &(dyn Fn(&mut Scenario, f64) -> Result<()> + Sync), values: Vec<f64>, label: &str, log: bool| {
-        peak_panels(&base, apply, &values, label, log, options, max_total_steps, control)
-            .map(|(_, panels)| panels.to_vec())
+    let peaks = |apply: &(dyn Fn(&mut Scenario, f64) -> Result<()> + Sync),
+                 values: Vec<f64>,
+                 label: &str,
+                 log: bool| {
+        peak_panels(
+            &base,
+            apply,
+            &values,
+            label,
+            log,
+            options,
+            max_total_steps,
+            control,
+        )
+        .map(|(_, panels)| panels.to_vec())
     };
     let (caption, panels) = match figure {
         Figure::Fig4 => {
             let values = range("pi1", ranges::PI1, 41, false)?;
             let variants = [
-                Variant { label: "SS", scenario: base.clone() },
+                Variant {
+                    label: "SS",
+                    scenario: base.clone(),
+                },
                 Variant {
                     label: "CC",
                     scenario: {
@@ -134,8 +161,19 @@ pub fn study(figure: Figure, options: &RunOptions, max_total_steps: usize, contr
                     },
                 },
             ];
-            let mut panels = vec![mode_shapes(&base, &[Boundary::SimplySupported, Boundary::ClampedClamped], 6)];
-            panels.extend(modal_panels(&variants, "pi1", "Π1 = L_b/L0", &values, false, 6)?);
+            let mut panels = vec![mode_shapes(
+                &base,
+                &[Boundary::SimplySupported, Boundary::ClampedClamped],
+                6,
+            )];
+            panels.extend(modal_panels(
+                &variants,
+                "pi1",
+                "Π1 = L_b/L0",
+                &values,
+                false,
+                6,
+            )?);
             (
                 "Mode shapes (SS solid, CC dashed); ω T0, ω̃ T0 and ζ̃ of the first six modes against Π1, soft foundation",
                 panels,
@@ -144,35 +182,69 @@ pub fn study(figure: Figure, options: &RunOptions, max_total_steps: usize, contr
         Figure::Fig5 => {
             let values = range("pi9", ranges::PI9, 61, true)?;
             let variants = [
-                Variant { label: "soft", scenario: base.clone() },
-                Variant { label: "stiff", scenario: paper_case_stiff()? },
+                Variant {
+                    label: "soft",
+                    scenario: base.clone(),
+                },
+                Variant {
+                    label: "stiff",
+                    scenario: paper_case_stiff()?,
+                },
             ];
             let [_, omega, zeta] = modal_panels(&variants, "pi9", "Π9 = τ1/T0", &values, true, 6)?;
-            ("ω̃ T0 and ζ̃ of the first six modes against Π9; soft (Π7 = 1.91e5) solid, stiff (Π7 = 1.30e6) dashed", vec![omega, zeta])
+            (
+                "ω̃ T0 and ζ̃ of the first six modes against Π9; soft (Π7 = 1.91e5) solid, stiff (Π7 = 1.30e6) dashed",
+                vec![omega, zeta],
+            )
         }
         Figure::Fig6 => {
             let (lo, hi) = ranges::MODES;
             let values: Vec<f64> = (lo..=hi).map(|m| m as f64).collect();
             (
                 "Peaks against the number of modes m; exact solid, MSE dashed",
-                peaks(&|s, v| set_number(s, "analysis.modes", v), values, "m, modes retained (dimensionless)", false)?,
+                peaks(
+                    &|s, v| set_number(s, "analysis.modes", v),
+                    values,
+                    "m, modes retained (dimensionless)",
+                    false,
+                )?,
             )
         }
         Figure::Fig7 => (
             "Peaks against Π3 (oscillator mass); exact solid, MSE dashed",
-            peaks(&|s, v| set_pi(s, 3, v), range("pi3", ranges::PI3, 9, false)?, "Π3 = m_v/M0 (dimensionless)", false)?,
+            peaks(
+                &|s, v| set_pi(s, 3, v),
+                range("pi3", ranges::PI3, 9, false)?,
+                "Π3 = m_v/M0 (dimensionless)",
+                false,
+            )?,
         ),
         Figure::Fig8 => (
             "Peaks against Π4 (oscillator frequency); exact solid, MSE dashed",
-            peaks(&|s, v| set_pi(s, 4, v), range("pi4", ranges::PI4, 9, false)?, "Π4 = ω_v T0 (dimensionless)", false)?,
+            peaks(
+                &|s, v| set_pi(s, 4, v),
+                range("pi4", ranges::PI4, 9, false)?,
+                "Π4 = ω_v T0 (dimensionless)",
+                false,
+            )?,
         ),
         Figure::Fig9 => (
             "Peaks against Π7 (equilibrium modulus, Π8 = 0.35 Π7); exact solid, MSE dashed",
-            peaks(&set_foundation, range("pi7", ranges::PI7, 9, false)?, "Π7 = K0 L0 T0²/M0 (dimensionless)", false)?,
+            peaks(
+                &set_foundation,
+                range("pi7", ranges::PI7, 9, false)?,
+                "Π7 = K0 L0 T0²/M0 (dimensionless)",
+                false,
+            )?,
         ),
         Figure::Fig10 => (
             "Peaks against Π9 (relaxation time); exact solid, MSE dashed",
-            peaks(&|s, v| set_pi(s, 9, v), range("pi9", ranges::PI9, 13, true)?, "Π9 = τ1/T0 (dimensionless)", true)?,
+            peaks(
+                &|s, v| set_pi(s, 9, v),
+                range("pi9", ranges::PI9, 13, true)?,
+                "Π9 = τ1/T0 (dimensionless)",
+                true,
+            )?,
         ),
     };
     Ok(Study {

@@ -76,7 +76,10 @@ fn plain_label(v: &f64) -> String {
     }
 }
 
-fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>) -> Result<()> {
+fn draw_panel(
+    panel: &Panel,
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+) -> Result<()> {
     let Some(((x0, x1), (y0, y1))) = panel.bounds() else {
         return Ok(());
     };
@@ -87,7 +90,11 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend<'_>, plotters::coord:
         b += 0.5;
     }
     let pad = 0.06 * (y1 - y0).abs().max(1e-300);
-    let (c, d) = if y0 == y1 { (y0 - 1.0, y1 + 1.0) } else { (y0 - pad, y1 + pad) };
+    let (c, d) = if y0 == y1 {
+        (y0 - 1.0, y1 + 1.0)
+    } else {
+        (y0 - pad, y1 + pad)
+    };
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", 15))
         .margin(12)
@@ -95,14 +102,22 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend<'_>, plotters::coord:
         .y_label_area_size(70)
         .build_cartesian_2d(a..b, c..d)
         .map_err(draw_error)?;
-    let x_fmt: &dyn Fn(&f64) -> String = if panel.x_log { &decade_label } else { &plain_label };
+    let x_fmt: &dyn Fn(&f64) -> String = if panel.x_log {
+        &decade_label
+    } else {
+        &plain_label
+    };
     chart
         .configure_mesh()
         .x_desc(&panel.x_label)
         .y_desc(&panel.y_label)
         .x_label_formatter(x_fmt)
         .y_label_formatter(&plain_label)
-        .x_labels(if panel.x_log { ((b - a).ceil() as usize + 1).max(2) } else { 6 })
+        .x_labels(if panel.x_log {
+            ((b - a).ceil() as usize + 1).max(2)
+        } else {
+            6
+        })
         .y_labels(6)
         .label_style(("sans-serif", 11))
         .axis_desc_style(("sans-serif", 12))
@@ -110,13 +125,12 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend<'_>, plotters::coord:
         .map_err(draw_error)?;
     for s in &panel.series {
         let colour = PALETTE[s.colour % PALETTE.len()];
-        let points: Vec<(f64, f64)> = s
-            .x
-            .iter()
-            .zip(&s.y)
-            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!panel.x_log || **x > 0.0))
-            .map(|(&x, &y)| (tx(x), y))
-            .collect();
+        let points: Vec<(f64, f64)> =
+            s.x.iter()
+                .zip(&s.y)
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!panel.x_log || **x > 0.0))
+                .map(|(&x, &y)| (tx(x), y))
+                .collect();
         let style = ShapeStyle::from(&colour).stroke_width(2);
         let anno = match s.style {
             LineStyle::Solid => chart
@@ -129,7 +143,10 @@ fn draw_panel(panel: &Panel, area: &DrawingArea<SVGBackend<'_>, plotters::coord:
         let dashed = s.style == LineStyle::Dashed;
         anno.label(&s.label).legend(move |(x, y)| {
             let end = if dashed { x + 8 } else { x + 20 };
-            PathElement::new(vec![(x, y), (end, y)], ShapeStyle::from(&colour).stroke_width(2))
+            PathElement::new(
+                vec![(x, y), (end, y)],
+                ShapeStyle::from(&colour).stroke_width(2),
+            )
         });
     }
     chart

@@ -7,11 +7,13 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{plan_grid, run_scenario, Control, DynamicModel, Method, Methods, RunOptions, RunSummary};
+use crate::dynamics::{
+    Control, DynamicModel, Method, Methods, RunOptions, RunSummary, plan_grid, run_scenario,
+};
 use crate::error::{Error, Result};
-use crate::modal::{mode_table, ModalBasis, ModeRow};
-use crate::model::set::{apply_key, get_number};
+use crate::modal::{ModalBasis, ModeRow, mode_table};
 use crate::model::Scenario;
+use crate::model::set::{apply_key, get_number};
 
 /// Most points a sweep may have.
 pub const MAX_POINTS: usize = 10_000;
@@ -58,7 +60,11 @@ impl SweepSpec {
         let n = self.points;
         Ok((0..n)
             .map(|i| {
-                let f = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
+                let f = if n == 1 {
+                    0.0
+                } else {
+                    i as f64 / (n - 1) as f64
+                };
                 if self.log {
                     (self.from.ln() + f * (self.to.ln() - self.from.ln())).exp()
                 } else {
@@ -149,7 +155,12 @@ pub fn scenarios_for(
 }
 
 /// Refuse a sweep whose points together need more than `max_total` steps.
-fn check_sweep_budget(scenarios: &[Scenario], methods: Methods, options: &RunOptions, max_total: usize) -> Result<()> {
+fn check_sweep_budget(
+    scenarios: &[Scenario],
+    methods: Methods,
+    options: &RunOptions,
+    max_total: usize,
+) -> Result<()> {
     let mut total = 0usize;
     for s in scenarios {
         let model = DynamicModel::new(s, Method::Exact);
@@ -222,7 +233,14 @@ pub fn sweep_peaks(
     let scenarios = scenarios_for(base, &values, &|s, v| set_number(s, &key, v))?;
     Ok(PeakSweep {
         param: spec.param.clone(),
-        points: run_points(&scenarios, &values, methods, options, max_total_steps, control)?,
+        points: run_points(
+            &scenarios,
+            &values,
+            methods,
+            options,
+            max_total_steps,
+            control,
+        )?,
     })
 }
 

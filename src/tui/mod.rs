@@ -19,7 +19,12 @@ pub fn run_terminal(options: &TuiOptions) -> anyhow::Result<()> {
 
 /// Drive the TUI with scripted keys on a `width`×`height` TestBackend and
 /// return the last frame as text (exactly `height` lines).
-pub fn run_headless(options: &TuiOptions, width: u16, height: u16, keys: &str) -> anyhow::Result<String> {
+pub fn run_headless(
+    options: &TuiOptions,
+    width: u16,
+    height: u16,
+    keys: &str,
+) -> anyhow::Result<String> {
     let _ = (options, width, height, keys);
     anyhow::bail!("the terminal UI is not built yet")
 }

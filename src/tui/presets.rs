@@ -1,0 +1,72 @@
+//! Presets in the UI: the picker's list (embedded and user presets, a
+//! message instead of a crash when the user directory cannot be read),
+//! loading one, and saving the scenario as a user preset.
+
+use std::path::PathBuf;
+
+use crate::model::preset::{
+    list_presets, load_preset, save_user_preset, user_preset_path, PresetSource, EMBEDDED,
+};
+use crate::model::Scenario;
+
+use super::app::PresetItem;
+
+/// The picker's entries, and a note when user presets could not be listed.
+pub fn items() -> (Vec<PresetItem>, Option<String>) {
+    match list_presets() {
+        Ok(entries) => (
+            entries
+                .into_iter()
+                .map(|e| {
+                    let (user, load) = match &e.source {
+                        PresetSource::Embedded => (false, e.name.clone()),
+                        PresetSource::User(path) => (true, path.display().to_string()),
+                    };
+                    PresetItem {
+                        name: e.name,
+                        description: e.description,
+                        user,
+                        load,
+                    }
+                })
+                .collect(),
+            None,
+        ),
+        Err(e) => {
+            let embedded = EMBEDDED
+                .iter()
+                .map(|(name, _)| PresetItem {
+                    name: name.to_string(),
+                    description: load_preset(name).map(|s| s.description).unwrap_or_default(),
+                    user: false,
+                    load: name.to_string(),
+                })
+                .collect();
+            (embedded, Some(format!("user presets unavailable: {e}")))
+        }
+    }
+}
+
+/// Load a picker entry.
+pub fn load(item: &PresetItem) -> Result<Scenario, String> {
+    load_preset(&item.load).map_err(|e| e.to_string())
+}
+
+/// What saving under `name` would do.
+pub enum SavePlan {
+    /// Write a new file.
+    New,
+    /// A user preset of that name exists: ask first.
+    Exists,
+}
+
+/// Check a name for saving: refused names give the library's message.
+pub fn plan(name: &str) -> Result<SavePlan, String> {
+    let path = user_preset_path(name).map_err(|e| e.to_string())?;
+    Ok(if path.exists() { SavePlan::Exists } else { SavePlan::New })
+}
+
+/// Save atomically (the library writes a temporary file and renames it).
+pub fn save(scenario: &Scenario, name: &str, overwrite: bool) -> Result<PathBuf, String> {
+    save_user_preset(scenario, name, overwrite).map_err(|e| e.to_string())
+}

@@ -1,0 +1,92 @@
+//! The `--keys` language of the scripted headless mode: space-separated
+//! tokens, each a single character (typed as it is) or a named key in angle
+//! brackets; `<wait>` waits until the background work is done.
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+
+/// One step of a script.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step {
+    /// Press this key.
+    Key(KeyEvent),
+    /// Block until the worker is idle and its results are applied.
+    Wait,
+}
+
+/// The named keys and what they press (`<wait>` is handled apart).
+const NAMED: [(&str, KeyCode, KeyModifiers); 16] = [
+    ("<tab>", KeyCode::Tab, KeyModifiers::NONE),
+    ("<backtab>", KeyCode::BackTab, KeyModifiers::SHIFT),
+    ("<enter>", KeyCode::Enter, KeyModifiers::NONE),
+    ("<esc>", KeyCode::Esc, KeyModifiers::NONE),
+    ("<up>", KeyCode::Up, KeyModifiers::NONE),
+    ("<down>", KeyCode::Down, KeyModifiers::NONE),
+    ("<left>", KeyCode::Left, KeyModifiers::NONE),
+    ("<right>", KeyCode::Right, KeyModifiers::NONE),
+    ("<space>", KeyCode::Char(' '), KeyModifiers::NONE),
+    ("<ctrl-c>", KeyCode::Char('c'), KeyModifiers::CONTROL),
+    ("<backspace>", KeyCode::Backspace, KeyModifiers::NONE),
+    ("<delete>", KeyCode::Delete, KeyModifiers::NONE),
+    ("<home>", KeyCode::Home, KeyModifiers::NONE),
+    ("<end>", KeyCode::End, KeyModifiers::NONE),
+    ("<pageup>", KeyCode::PageUp, KeyModifiers::NONE),
+    ("<pagedown>", KeyCode::PageDown, KeyModifiers::NONE),
+];
+
+/// Every token accepted besides single characters, for error messages.
+pub fn allowed_tokens() -> String {
+    let mut names: Vec<&str> = NAMED.iter().map(|(n, _, _)| *n).collect();
+    names.push("<wait>");
+    format!(
+        "a single character (typed as it is) or one of {}",
+        names.join(" ")
+    )
+}
+
+/// Parse a script, refusing the first bad token by name.
+pub fn parse(keys: &str) -> anyhow::Result<Vec<Step>> {
+    keys.split_whitespace().map(parse_token).collect()
+}
+
+fn parse_token(token: &str) -> anyhow::Result<Step> {
+    let mut chars = token.chars();
+    if let (Some(c), None) = (chars.next(), chars.next()) {
+        return Ok(Step::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)));
+    }
+    let lower = token.to_ascii_lowercase();
+    if lower == "<wait>" {
+        return Ok(Step::Wait);
+    }
+    NAMED
+        .iter()
+        .find(|(name, _, _)| *name == lower)
+        .map(|&(_, code, modifiers)| Step::Key(KeyEvent::new(code, modifiers)))
+        .ok_or_else(|| anyhow::anyhow!("--keys: bad token {token:?}: expected {}", allowed_tokens()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn characters_named_keys_and_wait() {
+        let steps = parse("q 5 <Tab> <wait> <ctrl-c>").unwrap();
+        assert_eq!(steps.len(), 5);
+        assert_eq!(steps[0], Step::Key(KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE)));
+        assert_eq!(steps[2], Step::Key(KeyEvent::new(KeyCode::Tab, KeyModifiers::NONE)));
+        assert_eq!(steps[3], Step::Wait);
+        assert_eq!(
+            steps[4],
+            Step::Key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL))
+        );
+    }
+
+    #[test]
+    fn a_bad_token_is_named_with_the_allowed_ones() {
+        let err = parse("1 <tabb> 2").unwrap_err().to_string();
+        assert!(err.contains("\"<tabb>\""), "{err}");
+        assert!(err.contains("<backtab>") && err.contains("<wait>"), "{err}");
+        assert!(parse("abc").is_err());
+        assert!(parse("").unwrap().is_empty());
+    }
+}

@@ -1,0 +1,250 @@
+//! Line charts from plain points: non-finite points dropped, log axes drawn
+//! as log10(x) with decade labels (ratatui's `Chart` has no log axis), two
+//! or three labels per axis, solid / dotted / point styles per the theme.
+
+use ratatui::layout::{Alignment, Rect};
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph};
+use ratatui::Frame;
+
+use super::super::format;
+use super::super::theme::{Theme, Tone};
+
+/// How a curve is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Look {
+    /// A fine solid line (exact, the current boundary).
+    Solid,
+    /// A coarse dotted line (MSE, the other boundary).
+    Dotted,
+    /// Separate points (the current scenario).
+    Points,
+}
+
+/// One curve.
+#[derive(Debug, Clone)]
+pub struct Curve {
+    /// Its points (any order for `Points`, increasing x for lines).
+    pub points: Vec<(f64, f64)>,
+    /// Solid, dotted or points.
+    pub look: Look,
+    /// Its colour.
+    pub style: Style,
+}
+
+impl Curve {
+    /// A curve from points.
+    pub fn new(points: Vec<(f64, f64)>, look: Look, style: Style) -> Curve {
+        Curve { points, look, style }
+    }
+}
+
+/// A chart: title, curves and how to scale them.
+#[derive(Debug, Clone)]
+pub struct Plot {
+    /// Title on the frame (with units).
+    pub title: String,
+    /// The curves, drawn in order (later on top).
+    pub curves: Vec<Curve>,
+    /// Logarithmic x axis.
+    pub x_log: bool,
+    /// Fixed x range (data range otherwise).
+    pub x_range: Option<(f64, f64)>,
+    /// Fixed y range (data range otherwise).
+    pub y_range: Option<(f64, f64)>,
+    /// Curves that do not widen the ranges (cursors spanning the plot).
+    pub overlays: Vec<Curve>,
+}
+
+impl Plot {
+    /// An empty plot with a title.
+    pub fn new(title: impl Into<String>) -> Plot {
+        Plot {
+            title: title.into(),
+            curves: Vec::new(),
+            x_log: false,
+            x_range: None,
+            y_range: None,
+            overlays: Vec::new(),
+        }
+    }
+}
+
+/// Points as plotted: finite, and x → log10 x on a log axis.
+fn transform(points: &[(f64, f64)], x_log: bool) -> Vec<(f64, f64)> {
+    points
+        .iter()
+        .filter(|(x, y)| x.is_finite() && y.is_finite() && (!x_log || *x > 0.0))
+        .map(|&(x, y)| (if x_log { x.log10() } else { x }, y))
+        .collect()
+}
+
+fn span_of(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values.fold(None, |acc, v| match acc {
+        None => Some((v, v)),
+        Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
+    })
+}
+
+/// A range padded so curves do not sit on the frame, never empty.
+fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
+    let width = hi - lo;
+    if width > 0.0 {
+        (lo - 0.05 * width, hi + 0.05 * width)
+    } else {
+        let d = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+        (lo - d, hi + d)
+    }
+}
+
+/// Evenly spaced labels from `lo` to `hi`.
+fn linear_labels(lo: f64, hi: f64, count: usize) -> Vec<String> {
+    let count = count.max(2);
+    (0..count)
+        .map(|i| {
+            let v = lo + (hi - lo) * i as f64 / (count - 1) as f64;
+            let v = if v.abs() < 1e-9 * (hi - lo).abs() { 0.0 } else { v };
+            format::sig(v, 3)
+        })
+        .collect()
+}
+
+/// `10^k` as a label: 1e-3, 0.01, 0.1, 1, 10, 1e3.
+fn decade(k: i32) -> String {
+    match k {
+        -2 => "0.01".into(),
+        -1 => "0.1".into(),
+        0 => "1".into(),
+        1 => "10".into(),
+        2 => "100".into(),
+        _ => format!("1e{k}"),
+    }
+}
+
+/// Whole decades covering `lo … hi` (in log10), and labels at most `max` of
+/// them, evenly spaced — so they sit exactly on their decades.
+fn decades(lo: f64, hi: f64, max: usize) -> ((f64, f64), Vec<String>) {
+    let mut a = lo.floor() as i32;
+    let mut b = hi.ceil() as i32;
+    if b <= a {
+        b = a + 1;
+    }
+    let max = max.max(2) as i32;
+    let span = b - a;
+    let mut stride = 1;
+    while (span + stride - 1) / stride + 1 > max {
+        stride += 1;
+    }
+    a = b - stride * ((span + stride - 1) / stride);
+    let labels = (0..=(b - a) / stride).map(|i| decade(a + i * stride)).collect();
+    ((a as f64, b as f64), labels)
+}
+
+/// Draw a plot in `area`.
+pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
+    let block = theme.block(Line::from(theme.span(&plot.title, Tone::Accent)));
+    let data: Vec<Vec<(f64, f64)>> = plot
+        .curves
+        .iter()
+        .map(|c| transform(&c.points, plot.x_log))
+        .collect();
+    let overlays: Vec<Vec<(f64, f64)>> = plot
+        .overlays
+        .iter()
+        .map(|c| transform(&c.points, plot.x_log))
+        .collect();
+    let xs = span_of(data.iter().flatten().map(|p| p.0));
+    let ys = span_of(data.iter().flatten().map(|p| p.1));
+    let (Some(xs), Some(ys)) = (xs, ys) else {
+        let text = Paragraph::new(theme.span("no data", Tone::Dim))
+            .alignment(Alignment::Center)
+            .block(block);
+        frame.render_widget(text, area);
+        return;
+    };
+    let inner_w = area.width.saturating_sub(2) as usize;
+    let inner_h = area.height.saturating_sub(2) as usize;
+    let x_count = if inner_w >= 40 { 3 } else { 2 };
+    let y_count = if inner_h >= 9 { 3 } else { 2 };
+    let (x_bounds, x_labels) = if plot.x_log {
+        let (lo, hi) = plot
+            .x_range
+            .map(|(a, b)| (a.log10(), b.log10()))
+            .unwrap_or(xs);
+        decades(lo, hi, (inner_w / 9).clamp(2, 6))
+    } else {
+        let (lo, hi) = plot.x_range.unwrap_or(xs);
+        let (lo, hi) = if hi > lo { (lo, hi) } else { padded((lo, hi)) };
+        ((lo, hi), linear_labels(lo, hi, x_count))
+    };
+    let (y_lo, y_hi) = plot.y_range.unwrap_or_else(|| padded(ys));
+    let y_labels = linear_labels(y_lo, y_hi, y_count);
+
+    let marker_of = |look: Look| match look {
+        Look::Solid => theme.line_marker(),
+        Look::Dotted => theme.dotted_marker(),
+        Look::Points => theme.point_marker(),
+    };
+    let graph_of = |look: Look| match look {
+        Look::Points => GraphType::Scatter,
+        _ => GraphType::Line,
+    };
+    let mut datasets: Vec<Dataset<'_>> = Vec::new();
+    for (c, points) in plot.overlays.iter().zip(&overlays) {
+        datasets.push(
+            Dataset::default()
+                .data(points)
+                .marker(marker_of(c.look))
+                .graph_type(graph_of(c.look))
+                .style(c.style),
+        );
+    }
+    for (c, points) in plot.curves.iter().zip(&data) {
+        datasets.push(
+            Dataset::default()
+                .data(points)
+                .marker(marker_of(c.look))
+                .graph_type(graph_of(c.look))
+                .style(c.style),
+        );
+    }
+    let dim = theme.style(Tone::Dim);
+    let label = |s: String| Span::styled(s, Style::default());
+    let chart = Chart::new(datasets)
+        .block(block)
+        .x_axis(
+            Axis::default()
+                .bounds([x_bounds.0, x_bounds.1])
+                .labels(x_labels.into_iter().map(label))
+                .style(dim),
+        )
+        .y_axis(
+            Axis::default()
+                .bounds([y_lo, y_hi])
+                .labels(y_labels.into_iter().map(label))
+                .style(dim),
+        );
+    frame.render_widget(chart, area);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decade_labels_sit_on_whole_decades() {
+        let ((a, b), labels) = decades((6.71e-4f64).log10(), (0.671f64).log10(), 6);
+        assert_eq!((a, b), (-4.0, 0.0));
+        assert_eq!(labels, ["1e-4", "1e-3", "0.01", "0.1", "1"]);
+        let ((a, b), labels) = decades(-3.2, -0.2, 3);
+        assert_eq!((a, b), (-4.0, 0.0));
+        assert_eq!(labels, ["1e-4", "0.01", "1"]);
+    }
+
+    #[test]
+    fn non_finite_points_are_dropped() {
+        let p = transform(&[(1.0, f64::NAN), (f64::INFINITY, 1.0), (0.0, 1.0), (10.0, 2.0)], true);
+        assert_eq!(p, vec![(1.0, 2.0)]);
+    }
+}

@@ -1,0 +1,373 @@
+//! Background work on plain threads: one thread per lane (modes, frequencies,
+//! response, peaks), each with a one-job slot where the newest request
+//! replaces a pending one ("latest pending job wins") and cancels the one
+//! running. Results come back over a channel, tagged with the job's id and
+//! the parameter generation it was computed for. A panic inside a job is
+//! caught and reported as a failure; the lane stays usable.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::Duration;
+
+use crate::error::Error;
+
+/// Name prefix of the worker threads (the terminal's panic hook keys on it).
+pub const THREAD_PREFIX: &str = "railvib-worker";
+
+/// What a job may look at while it runs.
+pub struct JobContext {
+    cancel: Arc<AtomicBool>,
+    progress: Arc<AtomicU64>,
+}
+
+impl JobContext {
+    /// The flag the library's `Control`/`SweepControl` poll.
+    pub fn cancel_flag(&self) -> &AtomicBool {
+        &self.cancel
+    }
+
+    /// True once the job should stop.
+    pub fn cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// Report the fraction done, 0 … 1.
+    pub fn set_progress(&self, fraction: f64) {
+        self.progress
+            .store(fraction.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
+    }
+}
+
+/// The work of a job: runs on a worker thread.
+pub type Work<T> = Box<dyn FnOnce(&JobContext) -> Result<T, Error> + Send>;
+
+/// One request.
+pub struct Job<T> {
+    /// The parameter generation it computes for.
+    pub generation: u64,
+    /// What to do.
+    pub work: Work<T>,
+}
+
+/// How a job ended.
+#[derive(Debug)]
+pub enum Outcome<T> {
+    /// Its result.
+    Done(T),
+    /// Cancelled before it finished (nothing kept).
+    Cancelled,
+    /// Refused or failed, with the message to show (panics included).
+    Failed(String),
+}
+
+/// A finished job, as sent back to the UI.
+#[derive(Debug)]
+pub struct Report<T> {
+    /// Which lane.
+    pub lane: usize,
+    /// The id [`Worker::submit`] returned.
+    pub id: u64,
+    /// The generation the job was for.
+    pub generation: u64,
+    /// The result.
+    pub outcome: Outcome<T>,
+}
+
+struct Queued<T> {
+    id: u64,
+    job: Job<T>,
+}
+
+struct Slot<T> {
+    pending: Option<Queued<T>>,
+    running: Option<(u64, Arc<AtomicBool>)>,
+    shutdown: bool,
+}
+
+struct Lane<T> {
+    slot: Mutex<Slot<T>>,
+    wake: Condvar,
+    progress: Arc<AtomicU64>,
+}
+
+impl<T> Lane<T> {
+    fn lock(&self) -> MutexGuard<'_, Slot<T>> {
+        // Jobs run outside the lock, so a poisoned lock holds a consistent slot.
+        self.slot.lock().unwrap_or_else(|e| e.into_inner())
+    }
+}
+
+/// The lanes, their threads and the channel their reports come back on.
+pub struct Worker<T: Send + 'static> {
+    lanes: Vec<Arc<Lane<T>>>,
+    sender: Sender<Report<T>>,
+    receiver: Receiver<Report<T>>,
+    next_id: u64,
+}
+
+impl<T: Send + 'static> Worker<T> {
+    /// Start one thread per lane name.
+    pub fn spawn(lane_names: &[&str]) -> std::io::Result<Worker<T>> {
+        let (sender, receiver) = channel();
+        let mut lanes = Vec::new();
+        for (index, name) in lane_names.iter().enumerate() {
+            let lane = Arc::new(Lane {
+                slot: Mutex::new(Slot {
+                    pending: None,
+                    running: None,
+                    shutdown: false,
+                }),
+                wake: Condvar::new(),
+                progress: Arc::new(AtomicU64::new(0)),
+            });
+            let thread_lane = Arc::clone(&lane);
+            let thread_sender = sender.clone();
+            std::thread::Builder::new()
+                .name(format!("{THREAD_PREFIX}-{name}"))
+                .spawn(move || lane_loop(index, &thread_lane, &thread_sender))?;
+            lanes.push(lane);
+        }
+        Ok(Worker {
+            lanes,
+            sender,
+            receiver,
+            next_id: 1,
+        })
+    }
+
+    /// Queue a job on `lane`, replacing a pending one (which is dropped
+    /// unreported) and cancelling a running one. Returns the job's id.
+    pub fn submit(&mut self, lane: usize, job: Job<T>) -> u64 {
+        let id = self.next_id;
+        self.next_id += 1;
+        let l = &self.lanes[lane];
+        let mut slot = l.lock();
+        slot.pending = Some(Queued { id, job });
+        if let Some((_, cancel)) = &slot.running {
+            cancel.store(true, Ordering::Relaxed);
+        }
+        drop(slot);
+        l.wake.notify_one();
+        id
+    }
+
+    /// Cancel the job of `lane`, pending or running: either way a
+    /// [`Outcome::Cancelled`] report follows (unless it had just finished).
+    pub fn cancel(&mut self, lane: usize) {
+        let l = &self.lanes[lane];
+        let mut slot = l.lock();
+        if let Some((_, cancel)) = &slot.running {
+            cancel.store(true, Ordering::Relaxed);
+        }
+        if let Some(q) = slot.pending.take() {
+            drop(slot);
+            let _ = self.sender.send(Report {
+                lane,
+                id: q.id,
+                generation: q.job.generation,
+                outcome: Outcome::Cancelled,
+            });
+        }
+    }
+
+    /// The fraction done of the job running on `lane` (0 when none).
+    pub fn progress(&self, lane: usize) -> f64 {
+        f64::from_bits(self.lanes[lane].progress.load(Ordering::Relaxed))
+    }
+
+    /// Every report that has arrived, without waiting.
+    pub fn drain(&self) -> Vec<Report<T>> {
+        self.receiver.try_iter().collect()
+    }
+
+    /// The next report, waiting up to `timeout`; `None` on timeout.
+    pub fn recv_timeout(&self, timeout: Duration) -> Option<Report<T>> {
+        match self.receiver.recv_timeout(timeout) {
+            Ok(r) => Some(r),
+            Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => None,
+        }
+    }
+}
+
+impl<T: Send + 'static> Drop for Worker<T> {
+    /// Stop every lane: cancel what runs, drop what waits. Threads are not
+    /// joined; a cancelled job returns within a few hundred steps.
+    fn drop(&mut self) {
+        for l in &self.lanes {
+            let mut slot = l.lock();
+            slot.shutdown = true;
+            slot.pending = None;
+            if let Some((_, cancel)) = &slot.running {
+                cancel.store(true, Ordering::Relaxed);
+            }
+            drop(slot);
+            l.wake.notify_all();
+        }
+    }
+}
+
+fn lane_loop<T: Send + 'static>(index: usize, lane: &Lane<T>, sender: &Sender<Report<T>>) {
+    loop {
+        let (queued, cancel) = {
+            let mut slot = lane.lock();
+            loop {
+                if slot.shutdown {
+                    return;
+                }
+                if let Some(q) = slot.pending.take() {
+                    let cancel = Arc::new(AtomicBool::new(false));
+                    slot.running = Some((q.id, Arc::clone(&cancel)));
+                    break (q, cancel);
+                }
+                slot = lane.wake.wait(slot).unwrap_or_else(|e| e.into_inner());
+            }
+        };
+        lane.progress.store(0f64.to_bits(), Ordering::Relaxed);
+        let context = JobContext {
+            cancel,
+            progress: Arc::clone(&lane.progress),
+        };
+        let Queued { id, job } = queued;
+        let generation = job.generation;
+        let work = job.work;
+        let outcome = match catch_unwind(AssertUnwindSafe(|| work(&context))) {
+            Ok(Ok(value)) => Outcome::Done(value),
+            Ok(Err(Error::Cancelled)) => Outcome::Cancelled,
+            Ok(Err(e)) => Outcome::Failed(e.to_string()),
+            Err(payload) => Outcome::Failed(format!(
+                "internal error: the computation panicked ({}); the app is still usable",
+                panic_message(payload.as_ref())
+            )),
+        };
+        lane.lock().running = None;
+        lane.progress.store(0f64.to_bits(), Ordering::Relaxed);
+        if sender
+            .send(Report {
+                lane: index,
+                id,
+                generation,
+                outcome,
+            })
+            .is_err()
+        {
+            return;
+        }
+    }
+}
+
+/// The text of a panic payload (`panic!("…")` gives a `&str` or a `String`).
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "no message".to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Instant;
+
+    fn wait_for(worker: &Worker<u32>, id: u64) -> Report<u32> {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        while Instant::now() < deadline {
+            if let Some(r) = worker.recv_timeout(Duration::from_millis(50))
+                && r.id == id
+            {
+                return r;
+            }
+        }
+        panic!("no report for job {id}");
+    }
+
+    #[test]
+    fn a_job_reports_its_result_with_its_generation() {
+        let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
+        let id = w.submit(0, Job { generation: 7, work: Box::new(|_| Ok(42)) });
+        let r = wait_for(&w, id);
+        assert_eq!(r.generation, 7);
+        assert!(matches!(r.outcome, Outcome::Done(42)));
+    }
+
+    #[test]
+    fn a_panicking_job_is_a_failure_and_the_lane_keeps_working() {
+        let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
+        let id = w.submit(0, Job { generation: 1, work: Box::new(|_| panic!("boom")) });
+        match wait_for(&w, id).outcome {
+            Outcome::Failed(msg) => assert!(msg.contains("boom"), "{msg}"),
+            other => panic!("expected a failure, got {other:?}"),
+        }
+        let id = w.submit(0, Job { generation: 2, work: Box::new(|_| Ok(1)) });
+        assert!(matches!(wait_for(&w, id).outcome, Outcome::Done(1)));
+    }
+
+    #[test]
+    fn cancel_stops_a_running_job() {
+        let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
+        let started = Arc::new(AtomicBool::new(false));
+        let flag = Arc::clone(&started);
+        let id = w.submit(
+            0,
+            Job {
+                generation: 1,
+                work: Box::new(move |ctx| {
+                    flag.store(true, Ordering::SeqCst);
+                    let t = Instant::now();
+                    while t.elapsed() < Duration::from_secs(60) {
+                        if ctx.cancelled() {
+                            return Err(Error::Cancelled);
+                        }
+                        std::thread::sleep(Duration::from_millis(1));
+                    }
+                    Ok(0)
+                }),
+            },
+        );
+        while !started.load(Ordering::SeqCst) {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        let t = Instant::now();
+        w.cancel(0);
+        assert!(matches!(wait_for(&w, id).outcome, Outcome::Cancelled));
+        assert!(t.elapsed() < Duration::from_secs(5));
+    }
+
+    #[test]
+    fn the_newest_request_replaces_a_pending_one() {
+        let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
+        let started = Arc::new(AtomicBool::new(false));
+        let gate = Arc::new(AtomicBool::new(false));
+        let (s, g) = (Arc::clone(&started), Arc::clone(&gate));
+        let first = w.submit(
+            0,
+            Job {
+                generation: 1,
+                work: Box::new(move |_| {
+                    s.store(true, Ordering::SeqCst);
+                    while !g.load(Ordering::SeqCst) {
+                        std::thread::sleep(Duration::from_millis(1));
+                    }
+                    Ok(1)
+                }),
+            },
+        );
+        while !started.load(Ordering::SeqCst) {
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        let second = w.submit(0, Job { generation: 2, work: Box::new(|_| Ok(2)) });
+        let third = w.submit(0, Job { generation: 3, work: Box::new(|_| Ok(3)) });
+        gate.store(true, Ordering::SeqCst);
+        let r = wait_for(&w, third);
+        assert!(matches!(r.outcome, Outcome::Done(3)));
+        // The first finished (its result is for an older generation); the
+        // second was replaced while pending and never ran.
+        let _ = first;
+        std::thread::sleep(Duration::from_millis(20));
+        assert!(!w.drain().iter().any(|r| r.id == second));
+    }
+}
