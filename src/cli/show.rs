@@ -4,7 +4,7 @@ use serde_json::json;
 
 use super::args::{ShowArgs, ShowFormat};
 use super::scenario::resolve;
-use crate::dynamics::{DEFAULT_MAX_STEPS, DynamicModel, Method, plan_grid};
+use crate::dynamics::{DEFAULT_MAX_STEPS, plan_grid};
 use crate::error::Result;
 use crate::model::preset::to_toml;
 use crate::model::{PiGroups, Scales};
@@ -16,8 +16,7 @@ pub fn show(args: &ShowArgs) -> Result<String> {
         ShowFormat::Toml => to_toml(&s),
         ShowFormat::Json => {
             let mut value = serde_json::to_value(&s).expect("a scenario is JSON");
-            let model = DynamicModel::new(&s, Method::Exact);
-            let grid = plan_grid(&s, &model, usize::MAX).ok();
+            let grid = plan_grid(&s, usize::MAX).ok();
             let scales = Scales::of(&s);
             value["pi"] = serde_json::to_value(PiGroups::of(&s)).expect("numbers");
             value["scales"] = json!({

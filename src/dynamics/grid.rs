@@ -8,8 +8,8 @@
 
 use std::f64::consts::PI;
 
-use super::model::DynamicModel;
-use crate::model::Scenario;
+use crate::modal::highest_frequency;
+use crate::model::{Scenario, VehicleKind};
 
 /// A run of equal steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,13 +32,16 @@ pub struct TimeGrid {
 }
 
 /// The paper's step rule for a scenario (exact frequencies, all branches and
-/// vehicles), capped by `analysis.max_step`.
-pub fn rule_step(scenario: &Scenario, exact: &DynamicModel) -> f64 {
+/// vehicles), capped by `analysis.max_step`. Cheap: only the highest mode's
+/// characteristic root is solved.
+pub fn rule_step(scenario: &Scenario) -> f64 {
     let mut dt = scenario.travel_time() / 50.0;
-    for v in exact.vehicles.iter().filter(|v| v.is_oscillator()) {
-        dt = dt.min(2.0 * PI / v.frequency / 8.0);
+    for p in scenario.vehicles() {
+        if p.vehicle.kind == VehicleKind::Oscillator {
+            dt = dt.min(2.0 * PI / p.vehicle.frequency / 8.0);
+        }
     }
-    let w_m = exact.highest_frequency();
+    let w_m = highest_frequency(scenario);
     if w_m > 0.0 {
         dt = dt.min(2.0 * PI / w_m / 8.0);
     }
@@ -53,14 +56,12 @@ pub fn rule_step(scenario: &Scenario, exact: &DynamicModel) -> f64 {
 
 impl TimeGrid {
     /// Segments of `[0, duration]` split at every entry and exit, with steps ≤ `dt`.
-    pub fn new(model: &DynamicModel, dt: f64) -> TimeGrid {
-        let duration = model.duration;
+    pub fn new(scenario: &Scenario, dt: f64) -> TimeGrid {
+        let duration = scenario.duration();
+        let speed = scenario.transit.speed;
         let mut breaks: Vec<f64> = vec![0.0, duration];
-        for v in &model.vehicles {
-            for t in [
-                v.offset / model.speed,
-                (v.offset + model.length()) / model.speed,
-            ] {
+        for v in scenario.vehicles() {
+            for t in [v.offset / speed, (v.offset + scenario.beam.length) / speed] {
                 if t > 0.0 && t < duration {
                     breaks.push(t);
                 }
@@ -88,9 +89,9 @@ impl TimeGrid {
 
     /// Steps the grid would take for `[0, duration]` and step `dt`, without building it
     /// (for refusing runaway work before it starts).
-    pub fn count_steps(model: &DynamicModel, dt: f64) -> f64 {
-        let segments = 2 * model.vehicles.len() + 1;
-        (model.duration / dt).ceil() + segments as f64
+    pub fn count_steps(scenario: &Scenario, dt: f64) -> f64 {
+        let segments = 2 * scenario.vehicles().len() + 1;
+        (scenario.duration() / dt).ceil() + segments as f64
     }
 
     /// Total number of steps.

@@ -20,6 +20,6 @@ pub use grid::{Segment, TimeGrid, rule_step};
 pub use model::{BranchRate, DynamicModel, Method, ModeParameters, VehicleModel};
 pub use response::{History, Peaks, SPAN_POINTS, VehicleSample};
 pub use run::{
-    Control, DEFAULT_MAX_STEPS, Methods, RunOptions, RunReport, RunResult, RunSummary, ScenarioRun,
-    Scheme, plan_grid, run_scenario, simulate,
+    Control, DEFAULT_MAX_STEPS, MAX_REFERENCE_MODES, Methods, RunOptions, RunReport, RunResult,
+    RunSummary, ScenarioRun, Scheme, check_scheme_size, plan_grid, run_scenario, simulate,
 };

@@ -89,23 +89,42 @@ pub struct RunResult {
     pub history: Option<History>,
 }
 
-/// The time grid a scenario is run on: the paper's rule from the exact
-/// model (so exact and MSE share one grid), refused when beyond `max_steps`.
-pub fn plan_grid(scenario: &Scenario, exact: &DynamicModel, max_steps: usize) -> Result<TimeGrid> {
-    let dt = rule_step(scenario, exact);
-    let needed = TimeGrid::count_steps(exact, dt);
+/// The time grid a scenario is run on: the paper's rule with the exact
+/// frequencies (so exact and MSE share one grid), refused when beyond
+/// `max_steps` — before any mode shape is computed.
+pub fn plan_grid(scenario: &Scenario, max_steps: usize) -> Result<TimeGrid> {
+    let dt = rule_step(scenario);
+    let needed = TimeGrid::count_steps(scenario, dt);
     if needed > max_steps as f64 {
         return Err(Error::Budget {
             what: "time steps".into(),
             needed: format!(
                 "{needed:.0} (window {:.4} s, step {dt:.3e} s)",
-                exact.duration
+                scenario.duration()
             ),
             limit: max_steps.to_string(),
             hint: "; raise it with --max-steps, or shorten the window, or use fewer modes".into(),
         });
     }
-    Ok(TimeGrid::new(exact, dt))
+    Ok(TimeGrid::new(scenario, dt))
+}
+
+/// Most modes the dense reference scheme takes (its state has 3m+2 entries
+/// and each step costs O(m³)).
+pub const MAX_REFERENCE_MODES: usize = 60;
+
+/// Refuse the dense reference scheme beyond [`MAX_REFERENCE_MODES`].
+pub fn check_scheme_size(scenario: &Scenario, scheme: Scheme) -> Result<()> {
+    if scheme == Scheme::Reference && scenario.analysis.modes > MAX_REFERENCE_MODES {
+        return Err(Error::invalid(
+            "analysis.modes",
+            scenario.analysis.modes,
+            format!(
+                "at most {MAX_REFERENCE_MODES} modes with --scheme reference (the dense scheme costs O(m³) a step); use --scheme fast"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Step `model` over `grid` with the chosen scheme.
@@ -295,8 +314,9 @@ pub fn run_scenario(
     control: Control<'_>,
 ) -> Result<ScenarioRun> {
     scenario.validate()?;
+    check_scheme_size(scenario, options.scheme)?;
+    let grid = plan_grid(scenario, options.max_steps)?;
     let exact_model = DynamicModel::new(scenario, Method::Exact);
-    let grid = plan_grid(scenario, &exact_model, options.max_steps)?;
     let scales = Scales::of(scenario);
     let g = scenario.analysis.gravity;
     let count = methods.list().len() as f64;

@@ -3,7 +3,7 @@
 //! α_i = E_bJ_b γ_i⁴ / (ρ_bA_b L⁴) and frequencies ω_i = sqrt(α_i + K0/(ρ_bA_b)).
 
 use super::quadrature::integrate;
-use super::shape::{ModeShape, ShapeValues};
+use super::shape::{ModeShape, ShapeValues, elastic_root};
 use crate::model::{Boundary, Scenario};
 
 /// One mode of the continuum.
@@ -111,6 +111,20 @@ impl ModalBasis {
             .map(|(m, qi)| m.shape.eval(x).phi * qi)
             .sum()
     }
+}
+
+/// ω of the scenario's highest retained mode, from its characteristic root
+/// alone (no shapes computed): what the step rule needs.
+pub fn highest_frequency(scenario: &Scenario) -> f64 {
+    let beam = &scenario.beam;
+    let gamma = match (beam.boundary, scenario.analysis.modes) {
+        (Boundary::FreeFree, 0..=2) => 0.0,
+        (Boundary::FreeFree, i) => elastic_root(Boundary::FreeFree, i - 2),
+        (b, i) => elastic_root(b, i.max(1)),
+    };
+    let rho_a = beam.mass_per_length();
+    let alpha = beam.flexural_stiffness() / rho_a * (gamma / beam.length).powi(4);
+    (alpha + scenario.foundation.equilibrium_modulus / rho_a).sqrt()
 }
 
 /// ∫_0^L φ² dx of an unnormalised shape (Gauss-Legendre, panels ∝ mode number).

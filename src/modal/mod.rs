@@ -7,7 +7,7 @@ pub mod quadrature;
 mod shape;
 mod table;
 
-pub use basis::{ModalBasis, Mode};
+pub use basis::{ModalBasis, Mode, highest_frequency};
 pub use mse::{MseMode, mse_mode};
 pub use shape::{ModeShape, ShapeValues, elastic_root};
 pub use table::{ModeRow, mode_table};

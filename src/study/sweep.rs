@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{
-    Control, DynamicModel, Method, Methods, RunOptions, RunSummary, plan_grid, run_scenario,
+    Control, Methods, RunOptions, RunSummary, check_scheme_size, plan_grid, run_scenario,
 };
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ModeRow, mode_table};
@@ -163,8 +163,9 @@ fn check_sweep_budget(
 ) -> Result<()> {
     let mut total = 0usize;
     for s in scenarios {
-        let model = DynamicModel::new(s, Method::Exact);
-        total += plan_grid(s, &model, options.max_steps)?.steps() * methods.list().len();
+        check_scheme_size(s, options.scheme)?;
+        let steps = plan_grid(s, options.max_steps)?.steps() * methods.list().len();
+        total = total.saturating_add(steps);
     }
     if total > max_total {
         return Err(Error::Budget {
