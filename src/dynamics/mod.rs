@@ -7,6 +7,7 @@
 //! histories; [`run_scenario`] does both methods on one grid.
 
 mod fast;
+mod gemm;
 mod grid;
 mod lu;
 mod model;

@@ -11,6 +11,8 @@
 
 use nalgebra::DMatrix;
 
+use super::gemm::gemm;
+
 /// Reusable storage for φ_0 … φ_K of n×n matrices: no allocation per call.
 #[derive(Debug, Clone)]
 pub struct PhiWorkspace {
@@ -112,7 +114,7 @@ impl PhiWorkspace {
         self.powers[1].scale_mut(scale);
         for j in 2..=q {
             let (lo, hi) = self.powers.split_at_mut(j);
-            hi[0].gemm(1.0, &lo[j - 1], &lo[1], 0.0);
+            gemm(&mut hi[0], 1.0, &lo[j - 1], &lo[1], 0.0);
         }
 
         // φ_K(Y) = Σ_{j=0..p} Y^j/(j+K)! by Paterson–Stockmeyer in Y^q.
@@ -125,7 +127,7 @@ impl PhiWorkspace {
         for chunk in (0..chunks).rev() {
             if chunk + 1 < chunks {
                 // target ← target · Y^q
-                self.temp.gemm(1.0, target, &self.powers[q], 0.0);
+                gemm(&mut self.temp, 1.0, target, &self.powers[q], 0.0);
                 std::mem::swap(target, &mut self.temp);
             }
             for r in 0..q {
@@ -139,7 +141,7 @@ impl PhiWorkspace {
         // φ_k = I/k! + Y φ_{k+1}, k = K−1 … 0.
         for k in (0..k_max).rev() {
             let (lo, hi) = self.phi.split_at_mut(k + 1);
-            lo[k].gemm(1.0, &self.powers[1], &hi[0], 0.0);
+            gemm(&mut lo[k], 1.0, &self.powers[1], &hi[0], 0.0);
             let inv = 1.0 / factorial(k);
             for i in 0..self.n {
                 lo[k][(i, i)] += inv;
@@ -150,7 +152,7 @@ impl PhiWorkspace {
         for _ in 0..s {
             for k in (1..=k_max).rev() {
                 let (lo, hi) = self.phi.split_at_mut(k);
-                self.temp.gemm(1.0, &lo[0], &hi[0], 0.0);
+                gemm(&mut self.temp, 1.0, &lo[0], &hi[0], 0.0);
                 for (j, m) in lo.iter().enumerate().skip(1) {
                     add_scaled(&mut self.temp, 1.0 / factorial(k - j), m);
                 }
@@ -158,7 +160,7 @@ impl PhiWorkspace {
                 self.temp.scale_mut(0.5f64.powi(k as i32));
                 std::mem::swap(&mut hi[0], &mut self.temp);
             }
-            self.temp.gemm(1.0, &self.phi[0], &self.phi[0], 0.0);
+            gemm(&mut self.temp, 1.0, &self.phi[0], &self.phi[0], 0.0);
             std::mem::swap(&mut self.phi[0], &mut self.temp);
         }
     }

@@ -2,6 +2,8 @@
 //! of the run's length) and, only when asked, time histories.
 
 use nalgebra::DMatrix;
+
+use super::gemm::gemm;
 use serde::{Deserialize, Serialize};
 
 use super::model::DynamicModel;
@@ -211,8 +213,13 @@ impl Recorder {
         if n == 0 {
             return Ok(());
         }
-        self.span_values
-            .gemm(1.0, &self.span_table, &self.pending, 0.0);
+        gemm(
+            &mut self.span_values,
+            1.0,
+            &self.span_table,
+            &self.pending,
+            0.0,
+        );
         let columns = self.span_values.as_slice().chunks_exact(SPAN_POINTS);
         for (column, &(step, t)) in columns.zip(&self.pending_at) {
             let peak = max_abs(column);
