@@ -76,7 +76,7 @@ impl Error {
     ) -> Self {
         Error::InvalidValue {
             field: field.into(),
-            value: value.to_string(),
+            value: tidy_number(value.to_string()),
             allowed: allowed.into(),
         }
     }
@@ -90,6 +90,15 @@ impl Error {
                 | Error::Preset { .. }
                 | Error::Budget { .. }
         )
+    }
+}
+
+/// A very large or small number (1e14 printed as 100000000000000) is shown
+/// in exponent form, as the user would have typed it.
+fn tidy_number(text: String) -> String {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v != 0.0 && !(1e-4..1e7).contains(&v.abs()) => format!("{v:e}"),
+        _ => text,
     }
 }
 

@@ -473,6 +473,40 @@ impl Stepper for FastStepper<'_> {
         }
     }
 
+    fn sample_midpoint(
+        &self,
+        t: f64,
+        contact: &[bool],
+        q: &mut [f64],
+        vehicles: &mut [VehicleSample],
+    ) -> bool {
+        // q(s_1) = known + Σ_l W_1l G(s_l): only the q-row of W_1l is needed.
+        let (m, nv) = (self.m, self.model.vehicles.len());
+        for (i, qi) in q.iter_mut().enumerate().take(m) {
+            let mut v = self.known_q[0][i];
+            for l in 0..3 {
+                let g: f64 = (0..nv)
+                    .map(|k| self.phi[(k * 3 + l) * m + i] * self.forces[k][l])
+                    .sum();
+                v += self.ops.w_q[1][l][i] * g;
+            }
+            *qi = v;
+        }
+        for (k, v) in self.model.vehicles.iter().enumerate() {
+            let r = self.node(k, 1);
+            let u: f64 = self.phi[r].iter().zip(q.iter()).map(|(p, qi)| p * qi).sum();
+            let f = self.forces[k][1];
+            vehicles[k] = VehicleSample {
+                position: self.model.position(k, t),
+                in_contact: contact[k],
+                contact_displacement: u,
+                acceleration: v.is_oscillator().then(|| self.model.gravity - f / v.mass),
+                contact_force: if contact[k] { f } else { 0.0 },
+            };
+        }
+        true
+    }
+
     fn sample(&self, t: f64, contact: &[bool], q: &mut [f64], vehicles: &mut [VehicleSample]) {
         let model = self.model;
         for (qi, y) in q.iter_mut().zip(self.modes.chunks_exact(self.b)) {

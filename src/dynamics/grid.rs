@@ -68,7 +68,7 @@ impl TimeGrid {
             }
         }
         breaks.sort_by(f64::total_cmp);
-        breaks.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * duration.max(1.0));
+        breaks.dedup_by(|a, b| (*a - *b).abs() <= 1e-12 * duration);
         let segments = breaks
             .windows(2)
             .map(|w| {

@@ -22,5 +22,6 @@ pub use model::{BranchRate, DynamicModel, Method, ModeParameters, VehicleModel};
 pub use response::{History, Peaks, SPAN_POINTS, VehicleSample};
 pub use run::{
     Control, DEFAULT_MAX_STEPS, MAX_REFERENCE_MODES, Methods, RunOptions, RunReport, RunResult,
-    RunSummary, ScenarioRun, Scheme, check_scheme_size, plan_grid, run_scenario, simulate,
+    RunSummary, ScenarioRun, Scheme, check_scheme_size, check_work, plan_grid, run_scenario,
+    simulate, work_steps,
 };

@@ -151,7 +151,8 @@ impl Recorder {
         }
     }
 
-    /// Record the instant `t` (end of step `step`) with modal displacements `q`.
+    /// Record the instant `t` (end of step `step`) with modal displacements `q`:
+    /// peaks, and a history row when histories are kept.
     pub fn record(
         &mut self,
         step: usize,
@@ -159,6 +160,29 @@ impl Recorder {
         q: &[f64],
         vehicles: &[VehicleSample],
     ) -> Result<()> {
+        let midspan = self.record_peaks(step, t, q, vehicles)?;
+        if let Some(h) = &mut self.history {
+            let lead = vehicles.first().copied().unwrap_or_default();
+            h.time.push(t);
+            h.position.push(lead.position);
+            h.contact_displacement.push(lead.contact_displacement);
+            h.midspan_displacement.push(midspan);
+            h.acceleration.push(lead.acceleration.unwrap_or(0.0));
+            h.contact_force.push(lead.contact_force);
+            h.modal.extend_from_slice(&q[..self.modes]);
+        }
+        Ok(())
+    }
+
+    /// Fold an instant into the peaks only (e.g. a scheme's interior node);
+    /// returns u(L/2).
+    pub fn record_peaks(
+        &mut self,
+        step: usize,
+        t: f64,
+        q: &[f64],
+        vehicles: &[VehicleSample],
+    ) -> Result<f64> {
         let m = self.modes;
         let midspan: f64 = self.midspan.iter().zip(q).map(|(a, b)| a * b).sum();
         if !midspan.is_finite() || q.iter().any(|v| !v.is_finite()) {
@@ -192,17 +216,7 @@ impl Recorder {
                 *peak = peak.max(a.abs());
             }
         }
-        if let Some(h) = &mut self.history {
-            let lead = vehicles.first().copied().unwrap_or_default();
-            h.time.push(t);
-            h.position.push(lead.position);
-            h.contact_displacement.push(lead.contact_displacement);
-            h.midspan_displacement.push(midspan);
-            h.acceleration.push(lead.acceleration.unwrap_or(0.0));
-            h.contact_force.push(lead.contact_force);
-            h.modal.extend_from_slice(&q[..m]);
-        }
-        Ok(())
+        Ok(midspan)
     }
 }
 

@@ -94,19 +94,24 @@ pub struct RunResult {
 /// `max_steps` — before any mode shape is computed.
 pub fn plan_grid(scenario: &Scenario, max_steps: usize) -> Result<TimeGrid> {
     let dt = rule_step(scenario);
-    let needed = TimeGrid::count_steps(scenario, dt);
-    if needed > max_steps as f64 {
-        return Err(Error::Budget {
-            what: "time steps".into(),
-            needed: format!(
-                "{needed:.0} (window {:.4} s, step {dt:.3e} s)",
-                scenario.duration()
-            ),
-            limit: max_steps.to_string(),
-            hint: "; raise it with --max-steps, or shorten the window, or use fewer modes".into(),
-        });
+    let estimate = TimeGrid::count_steps(scenario, dt);
+    let refuse = |needed: String| Error::Budget {
+        what: "time steps".into(),
+        needed: format!(
+            "{needed} (window {:.4} s, step {dt:.3e} s)",
+            scenario.duration()
+        ),
+        limit: max_steps.to_string(),
+        hint: "; raise it with --max-steps, or shorten the window, or use fewer modes".into(),
+    };
+    if !estimate.is_finite() || estimate > 1e15 {
+        return Err(refuse(format!("about {estimate:.3e}")));
     }
-    Ok(TimeGrid::new(scenario, dt))
+    let grid = TimeGrid::new(scenario, dt);
+    if grid.steps() > max_steps {
+        return Err(refuse(grid.steps().to_string()));
+    }
+    Ok(grid)
 }
 
 /// Most modes the dense reference scheme takes (its state has 3m+2 entries
@@ -123,6 +128,50 @@ pub fn check_scheme_size(scenario: &Scenario, scheme: Scheme) -> Result<()> {
                 "at most {MAX_REFERENCE_MODES} modes with --scheme reference (the dense scheme costs O(m³) a step); use --scheme fast"
             ),
         ));
+    }
+    Ok(())
+}
+
+/// A step of the dense reference scheme costs about this many fast-scheme
+/// steps at the paper's size (3m + 2 = 38 states), and grows as the cube of
+/// the state size: the step budget counts it so.
+pub const REFERENCE_STEP_WEIGHT: f64 = 60.0;
+
+/// Steps of the grid, in fast-scheme step equivalents for the budget.
+pub fn work_steps(scenario: &Scenario, scheme: Scheme, steps: usize) -> f64 {
+    match scheme {
+        Scheme::Fast => steps as f64,
+        Scheme::Reference => {
+            let oscillators = scenario
+                .vehicles()
+                .iter()
+                .filter(|p| p.vehicle.kind == crate::model::VehicleKind::Oscillator)
+                .count();
+            let n =
+                2 * oscillators + (2 + scenario.foundation.maxwell.len()) * scenario.analysis.modes;
+            steps as f64 * REFERENCE_STEP_WEIGHT * (n as f64 / 38.0).powi(3)
+        }
+    }
+}
+
+/// Refuse a run whose work (steps, weighted for the reference scheme) exceeds `max_steps`.
+pub fn check_work(
+    scenario: &Scenario,
+    scheme: Scheme,
+    steps: usize,
+    max_steps: usize,
+) -> Result<()> {
+    let work = work_steps(scenario, scheme, steps);
+    if scheme == Scheme::Reference && work > max_steps as f64 {
+        return Err(Error::Budget {
+            what: "reference-scheme work".into(),
+            needed: format!(
+                "{work:.0} step equivalents ({steps} steps, each ≈ {:.0}× a fast-scheme step at this size)",
+                work / steps.max(1) as f64
+            ),
+            limit: max_steps.to_string(),
+            hint: "; use --scheme fast, fewer modes, or raise --max-steps".into(),
+        });
     }
     Ok(())
 }
@@ -188,6 +237,9 @@ pub fn simulate(
             } else {
                 t + seg.step
             };
+            if stepper.sample_midpoint(t + 0.5 * seg.step, &contact, &mut q, &mut samples) {
+                recorder.record_peaks(done, t + 0.5 * seg.step, &q, &samples)?;
+            }
             stepper.sample(t_end, &contact, &mut q, &mut samples);
             recorder.record(done, t_end, &q, &samples)?;
             if done.is_multiple_of(report_every) {
@@ -316,6 +368,7 @@ pub fn run_scenario(
     scenario.validate()?;
     check_scheme_size(scenario, options.scheme)?;
     let grid = plan_grid(scenario, options.max_steps)?;
+    check_work(scenario, options.scheme, grid.steps(), options.max_steps)?;
     let exact_model = DynamicModel::new(scenario, Method::Exact);
     let scales = Scales::of(scenario);
     let g = scenario.analysis.gravity;

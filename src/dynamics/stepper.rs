@@ -16,4 +16,17 @@ pub trait Stepper {
     /// Modal displacements and vehicle samples at the current time `t`
     /// (the end of the last step), with the last step's contact flags.
     fn sample(&self, t: f64, contact: &[bool], q: &mut [f64], vehicles: &mut [VehicleSample]);
+
+    /// The state at the last step's midpoint, where the scheme has it for free
+    /// (a collocation node): fills `q` and `vehicles` and returns true. The
+    /// driver folds it into the peaks, so they are sampled twice a step.
+    fn sample_midpoint(
+        &self,
+        _t: f64,
+        _contact: &[bool],
+        _q: &mut [f64],
+        _vehicles: &mut [VehicleSample],
+    ) -> bool {
+        false
+    }
 }

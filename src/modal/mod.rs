@@ -10,4 +10,4 @@ mod table;
 pub use basis::{ModalBasis, Mode, highest_frequency};
 pub use mse::{MseMode, mse_mode};
 pub use shape::{ModeShape, ShapeValues, elastic_root};
-pub use table::{ModeRow, mode_table};
+pub use table::{ModeRow, mode_rows, mode_table};

@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::basis::ModalBasis;
 use super::mse::mse_mode;
+use super::shape::ModeShape;
 use crate::model::{Scales, Scenario};
 
 /// One row of the mode table (field names are the `modes` JSON contract).
@@ -30,23 +31,37 @@ pub struct ModeRow {
 
 /// The table for a basis of the scenario's beam and foundation.
 pub fn mode_table(scenario: &Scenario, basis: &ModalBasis) -> Vec<ModeRow> {
+    rows(scenario, basis.modes.iter().map(|m| (m.index, m.gamma)))
+}
+
+/// The scenario's mode table from the characteristic roots alone (no shapes
+/// normalised): what sweeps of frequencies need.
+pub fn mode_rows(scenario: &Scenario) -> Vec<ModeRow> {
+    let boundary = scenario.beam.boundary;
+    rows(
+        scenario,
+        (1..=scenario.analysis.modes)
+            .map(|i| (i, ModeShape::new(boundary, i, scenario.beam.length).gamma)),
+    )
+}
+
+/// Rows for (index, γ) pairs: α = E_bJ_b γ⁴/(ρ_bA_b L⁴), ω = sqrt(α + K0/ρ_bA_b), and MSE.
+fn rows(scenario: &Scenario, modes: impl Iterator<Item = (usize, f64)>) -> Vec<ModeRow> {
     let t0 = Scales::of(scenario).time;
-    basis
-        .modes
-        .iter()
-        .map(|m| {
-            let mse = mse_mode(
-                m.alpha,
-                &scenario.foundation,
-                basis.mass_per_length,
-                scenario.beam.damping_ratio,
-            );
+    let beam = &scenario.beam;
+    let rho_a = beam.mass_per_length();
+    let stiffness = beam.flexural_stiffness() / rho_a;
+    modes
+        .map(|(index, gamma)| {
+            let alpha = stiffness * (gamma / beam.length).powi(4);
+            let omega = (alpha + scenario.foundation.equilibrium_modulus / rho_a).sqrt();
+            let mse = mse_mode(alpha, &scenario.foundation, rho_a, beam.damping_ratio);
             ModeRow {
-                index: m.index,
-                gamma: m.gamma,
-                alpha: m.alpha,
-                omega: m.omega,
-                omega_dimensionless: m.omega * t0,
+                index,
+                gamma,
+                alpha,
+                omega,
+                omega_dimensionless: omega * t0,
                 mse_omega: mse.omega,
                 mse_omega_dimensionless: mse.omega * t0,
                 mse_damping_ratio: mse.damping_ratio,

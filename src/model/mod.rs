@@ -12,4 +12,4 @@ mod validate;
 
 pub use pi::{PiGroups, Scales};
 pub use scenario::*;
-pub use validate::{MAX_BRANCHES, MAX_MODES, MAX_VEHICLES};
+pub use validate::{MAX_BRANCHES, MAX_MODES, MAX_SPEED, MAX_VEHICLES};

@@ -157,11 +157,35 @@ pub fn set_pi(scenario: &mut Scenario, k: usize, value: f64) -> Result<()> {
             scenario.beam.length = positive(value)? * s.length;
             scenario.transit.speed = scenario.beam.length / travel_time;
         }
-        2 => scenario.beam.damping_ratio = non_negative(value)?,
+        2 => {
+            if !(0.0..1.0).contains(&value) {
+                return Err(Error::invalid(key, value, "a damping ratio in [0, 1)"));
+            }
+            scenario.beam.damping_ratio = value
+        }
         3 => scenario.oscillator.mass = positive(value)? * s.mass,
         4 => scenario.oscillator.frequency = positive(value)? / s.time,
-        5 => scenario.oscillator.damping_ratio = non_negative(value)?,
-        6 => scenario.transit.speed = scenario.beam.length / (positive(value)? * s.time),
+        5 => {
+            if !(0.0..=10.0).contains(&value) {
+                return Err(Error::invalid(key, value, "a damping ratio in [0, 10]"));
+            }
+            scenario.oscillator.damping_ratio = value
+        }
+        6 => {
+            let speed = scenario.beam.length / (positive(value)? * s.time);
+            if speed > super::validate::MAX_SPEED {
+                return Err(Error::invalid(
+                    key,
+                    value,
+                    format!(
+                        "a travel time T_tr/T0 ≥ {:e} (a speed up to {:e} m/s on this span)",
+                        scenario.beam.length / (super::validate::MAX_SPEED * s.time),
+                        super::validate::MAX_SPEED
+                    ),
+                ));
+            }
+            scenario.transit.speed = speed
+        }
         7 => scenario.foundation.equilibrium_modulus = non_negative(value)? * s.modulus,
         8 | 9 => {
             let v = positive(value)?;

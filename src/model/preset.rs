@@ -197,7 +197,10 @@ pub fn load_preset(name_or_path: &str) -> Result<Scenario> {
 }
 
 fn load_file(path: &Path) -> Result<Scenario> {
-    let text = fs::read_to_string(path).map_err(|e| io_error(path, e))?;
+    let text = fs::read_to_string(path).map_err(|e| Error::Preset {
+        name: path.display().to_string(),
+        reason: format!("cannot be read as UTF-8 TOML text ({e})"),
+    })?;
     parse_scenario(&text, &path.display().to_string())
 }
 

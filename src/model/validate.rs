@@ -1,11 +1,15 @@
 //! Checks that a scenario describes something the method can solve: every
 //! number finite, positive where the physics needs it, counts within limits.
 
+use super::pi::{PiGroups, Scales};
 use super::scenario::{Scenario, Vehicle, VehicleKind};
 use crate::error::{Error, Result};
+use crate::modal::{ModeShape, highest_frequency, mse_mode};
 
 /// Largest number of modes accepted (the dense reference scheme is O((3m)³) a step).
 pub const MAX_MODES: usize = 200;
+/// Fastest transit accepted, m/s.
+pub const MAX_SPEED: f64 = 1e4;
 /// Largest number of vehicles accepted.
 pub const MAX_VEHICLES: usize = 32;
 /// Largest number of Maxwell branches accepted.
@@ -107,6 +111,15 @@ impl Scenario {
         }
 
         positive("transit.speed", self.transit.speed)?;
+        if self.transit.speed > MAX_SPEED {
+            return Err(Error::invalid(
+                "transit.speed",
+                self.transit.speed,
+                format!(
+                    "a speed up to {MAX_SPEED:e} m/s (far above any vehicle and any track's critical speed)"
+                ),
+            ));
+        }
 
         let a = &self.analysis;
         if a.modes == 0 || a.modes > MAX_MODES {
@@ -123,6 +136,92 @@ impl Scenario {
         }
         if self.name.trim().is_empty() {
             return Err(Error::invalid("name", "\"\"", "a non-empty name"));
+        }
+        self.validate_derived()
+    }
+
+    /// Values each fine alone can still combine into infinities or zeros
+    /// (1e-300 m spans, 1e300 stiffnesses): refuse those too, naming the field.
+    fn validate_derived(&self) -> Result<()> {
+        let out_of_range = "values of physical magnitude (the combination overflows or underflows)";
+        let s = Scales::of(self);
+        for (name, v) in [
+            ("L0", s.length),
+            ("T0", s.time),
+            ("M0", s.mass),
+            ("M0/(L0 T0²)", s.modulus),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(
+                    "beam",
+                    format!(
+                        "ρA = {:.4e} kg/m, EJ = {:.4e} N m², g = {:.4e} m/s² (scale {name} = {v:.4e})",
+                        self.beam.mass_per_length(),
+                        self.beam.flexural_stiffness(),
+                        self.analysis.gravity
+                    ),
+                    out_of_range,
+                ));
+            }
+        }
+        let pi = PiGroups::of(self);
+        for k in 1..=9 {
+            if !pi.get(k).is_finite() {
+                return Err(Error::invalid(format!("pi{k}"), pi.get(k), out_of_range));
+            }
+        }
+        for (field, v) in [
+            ("transit.speed", self.travel_time()),
+            ("transit.speed", self.duration()),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::invalid(
+                    field,
+                    self.transit.speed,
+                    format!("{out_of_range}: travel time {v:e} s"),
+                ));
+            }
+        }
+        let w_m = highest_frequency(self);
+        if !w_m.is_finite() {
+            return Err(Error::invalid(
+                "beam.length",
+                self.beam.length,
+                format!(
+                    "{out_of_range}: ω of mode {} = {w_m:e} rad/s",
+                    self.analysis.modes
+                ),
+            ));
+        }
+        for p in self.vehicles() {
+            let k = p.vehicle.stiffness();
+            if !(k.is_finite() && p.vehicle.damping().is_finite()) {
+                return Err(Error::invalid(
+                    "oscillator.frequency",
+                    p.vehicle.frequency,
+                    format!("{out_of_range}: k_v = {k:e} N/m"),
+                ));
+            }
+        }
+        let rho_a = self.beam.mass_per_length();
+        for i in [1, self.analysis.modes] {
+            let gamma = ModeShape::new(self.beam.boundary, i, self.beam.length).gamma;
+            let alpha = self.beam.flexural_stiffness() / rho_a * (gamma / self.beam.length).powi(4);
+            let m = mse_mode(alpha, &self.foundation, rho_a, self.beam.damping_ratio);
+            if !(m.omega.is_finite() && m.damping_ratio.is_finite()) {
+                return Err(Error::invalid(
+                    "foundation",
+                    format!(
+                        "K0 = {:e} N/m², K(∞) = {:e} N/m²",
+                        self.foundation.equilibrium_modulus,
+                        self.foundation.instantaneous_modulus()
+                    ),
+                    format!(
+                        "{out_of_range}: MSE ω̃_{i} = {:e}, ζ̃_{i} = {:e}",
+                        m.omega, m.damping_ratio
+                    ),
+                ));
+            }
         }
         Ok(())
     }

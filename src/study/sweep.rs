@@ -8,10 +8,11 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{
-    Control, Methods, RunOptions, RunSummary, check_scheme_size, plan_grid, run_scenario,
+    Control, Methods, RunOptions, RunSummary, check_scheme_size, check_work, plan_grid,
+    run_scenario, work_steps,
 };
 use crate::error::{Error, Result};
-use crate::modal::{ModalBasis, ModeRow, mode_table};
+use crate::modal::{ModeRow, mode_rows};
 use crate::model::Scenario;
 use crate::model::set::{apply_key, get_number};
 
@@ -73,6 +74,20 @@ impl SweepSpec {
             })
             .collect())
     }
+}
+
+/// Most (points × modes) a modes sweep may tabulate.
+pub const MAX_MODE_SWEEP_CELLS: usize = 200_000;
+
+/// The swept key must be a numeric `--set` key or Π group.
+fn check_param(base: &Scenario, param: &str) -> Result<()> {
+    get_number(base, param).map(|_| ()).map_err(|_| {
+        Error::invalid(
+            "--param",
+            param,
+            "a numeric key: a preset path such as oscillator.mass, foundation.maxwell[0].relaxation_time or analysis.modes, or pi1 … pi9",
+        )
+    })
 }
 
 /// Set a numeric key (a `--set` path or a Π group) to `value`.
@@ -161,18 +176,19 @@ fn check_sweep_budget(
     options: &RunOptions,
     max_total: usize,
 ) -> Result<()> {
-    let mut total = 0usize;
+    let mut total = 0.0f64;
     for s in scenarios {
         check_scheme_size(s, options.scheme)?;
-        let steps = plan_grid(s, options.max_steps)?.steps() * methods.list().len();
-        total = total.saturating_add(steps);
+        let grid = plan_grid(s, options.max_steps)?;
+        check_work(s, options.scheme, grid.steps(), options.max_steps)?;
+        total += work_steps(s, options.scheme, grid.steps()) * methods.list().len() as f64;
     }
-    if total > max_total {
+    if total > max_total as f64 {
         return Err(Error::Budget {
             what: "sweep time steps".into(),
-            needed: total.to_string(),
+            needed: format!("{total:.0}"),
             limit: max_total.to_string(),
-            hint: "; use fewer points or modes, or raise --max-steps".into(),
+            hint: "; use fewer points or modes, or raise --max-total-steps".into(),
         });
     }
     Ok(())
@@ -228,7 +244,7 @@ pub fn sweep_peaks(
     max_total_steps: usize,
     control: SweepControl<'_>,
 ) -> Result<PeakSweep> {
-    get_number(base, &spec.param)?;
+    check_param(base, &spec.param)?;
     let values = spec.values()?;
     let key = spec.param.clone();
     let scenarios = scenarios_for(base, &values, &|s, v| set_number(s, &key, v))?;
@@ -247,16 +263,25 @@ pub fn sweep_peaks(
 
 /// Sweep `spec.param` and tabulate the modes at each point.
 pub fn sweep_modes(base: &Scenario, spec: &SweepSpec) -> Result<ModeSweep> {
-    get_number(base, &spec.param)?;
+    check_param(base, &spec.param)?;
     let values = spec.values()?;
     let key = spec.param.clone();
     let scenarios = scenarios_for(base, &values, &|s, v| set_number(s, &key, v))?;
+    let cells: usize = scenarios.iter().map(|s| s.analysis.modes).sum();
+    if cells > MAX_MODE_SWEEP_CELLS {
+        return Err(Error::Budget {
+            what: "modes sweep (points × modes)".into(),
+            needed: cells.to_string(),
+            limit: MAX_MODE_SWEEP_CELLS.to_string(),
+            hint: "; use fewer --points or --modes".into(),
+        });
+    }
     let points = scenarios
         .par_iter()
         .zip(values.par_iter())
         .map(|(s, &value)| ModePoint {
             value,
-            modes: mode_table(s, &ModalBasis::of(s)),
+            modes: mode_rows(s),
         })
         .collect();
     Ok(ModeSweep {
