@@ -3,17 +3,18 @@
 //! the open popup. Drawing reads it; `update` changes it; the event loop
 //! turns its wishes into worker jobs.
 
-use crate::model::preset::load_preset;
 use crate::model::Scenario;
+use crate::model::preset::load_preset;
 
+use super::TuiOptions;
 use super::editor::Editor;
 use super::form::Column;
-use super::jobs::{
-    FrequenciesData, Lane, ModesData, Output, PeaksData, ResponseData, SweepParam,
-};
+use super::jobs::{FrequenciesData, Lane, ModesData, Output, PeaksData, ResponseData, SweepParam};
 use super::theme::Theme;
 use super::worker::{Outcome, Report};
-use super::TuiOptions;
+
+/// The notice shown while a cancel is on its way.
+pub const CANCELLING: &str = "cancelling…";
 
 /// The five tabs, in order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,7 +33,13 @@ pub enum Tab {
 
 impl Tab {
     /// Every tab in order.
-    pub const ALL: [Tab; 5] = [Tab::Parameters, Tab::Modes, Tab::Frequencies, Tab::Response, Tab::Peaks];
+    pub const ALL: [Tab; 5] = [
+        Tab::Parameters,
+        Tab::Modes,
+        Tab::Frequencies,
+        Tab::Response,
+        Tab::Peaks,
+    ];
 
     /// Its name on the tab bar.
     pub fn title(self) -> &'static str {
@@ -491,6 +498,15 @@ impl App {
             Lane::Peaks => {
                 route!(self.peaks, Output::Peaks);
             }
+        }
+        // Answer the "cancelling…" the user saw.
+        let cancelled = match lane {
+            Lane::Response => self.response.status == LaneStatus::Cancelled,
+            Lane::Peaks => self.peaks.status == LaneStatus::Cancelled,
+            _ => false,
+        };
+        if cancelled && self.notice.as_ref().is_some_and(|n| n.text == CANCELLING) {
+            self.info("cancelled: nothing was kept from that computation");
         }
     }
 

@@ -2,7 +2,7 @@
 //! there is one, the matching Π group; how each is shown, edited and stepped
 //! by +/-. Values change only through the library's `apply_key`.
 
-use crate::model::pi::{PiGroups, PI_KEYS};
+use crate::model::pi::{PI_KEYS, PiGroups};
 use crate::model::set::get_number;
 use crate::model::{Boundary, Scenario, VehicleKind};
 
@@ -60,7 +60,14 @@ pub struct Field {
     pub pi: Option<usize>,
 }
 
-fn field(group: &str, key: &str, label: &str, unit: &'static str, kind: Kind, pi: Option<usize>) -> Field {
+fn field(
+    group: &str,
+    key: &str,
+    label: &str,
+    unit: &'static str,
+    kind: Kind,
+    pi: Option<usize>,
+) -> Field {
     Field {
         group: group.to_string(),
         key: key.to_string(),
@@ -75,13 +82,55 @@ fn field(group: &str, key: &str, label: &str, unit: &'static str, kind: Kind, pi
 /// vehicles as it has them).
 pub fn fields(s: &Scenario) -> Vec<Field> {
     let mut f = vec![
-        field("beam", "beam.density", "ρ_b density", "kg/m³", Kind::Number, None),
-        field("beam", "beam.youngs_modulus", "E_b Young's modulus", "Pa", Kind::Number, None),
+        field(
+            "beam",
+            "beam.density",
+            "ρ_b density",
+            "kg/m³",
+            Kind::Number,
+            None,
+        ),
+        field(
+            "beam",
+            "beam.youngs_modulus",
+            "E_b Young's modulus",
+            "Pa",
+            Kind::Number,
+            None,
+        ),
         field("beam", "beam.area", "A_b area", "m²", Kind::Number, None),
-        field("beam", "beam.second_moment", "J_b second moment", "m⁴", Kind::Number, None),
-        field("beam", "beam.length", "L_b length", "m", Kind::Number, Some(1)),
-        field("beam", "beam.damping_ratio", "ζ_b damping ratio", "", Kind::Ratio, Some(2)),
-        field("beam", "beam.boundary", "boundary", "", Kind::Choice(BOUNDARIES), None),
+        field(
+            "beam",
+            "beam.second_moment",
+            "J_b second moment",
+            "m⁴",
+            Kind::Number,
+            None,
+        ),
+        field(
+            "beam",
+            "beam.length",
+            "L_b length",
+            "m",
+            Kind::Number,
+            Some(1),
+        ),
+        field(
+            "beam",
+            "beam.damping_ratio",
+            "ζ_b damping ratio",
+            "",
+            Kind::Ratio,
+            Some(2),
+        ),
+        field(
+            "beam",
+            "beam.boundary",
+            "boundary",
+            "",
+            Kind::Choice(BOUNDARIES),
+            None,
+        ),
         field(
             "foundation",
             "foundation.equilibrium_modulus",
@@ -111,10 +160,38 @@ pub fn fields(s: &Scenario) -> Vec<Field> {
         ));
     }
     f.extend([
-        field("oscillator", "oscillator.kind", "kind", "", Kind::Choice(KINDS), None),
-        field("oscillator", "oscillator.mass", "m_v mass", "kg", Kind::Number, Some(3)),
-        field("oscillator", "oscillator.frequency", "ω_v frequency", "rad/s", Kind::Number, Some(4)),
-        field("oscillator", "oscillator.damping_ratio", "ζ_v damping ratio", "", Kind::Ratio, Some(5)),
+        field(
+            "oscillator",
+            "oscillator.kind",
+            "kind",
+            "",
+            Kind::Choice(KINDS),
+            None,
+        ),
+        field(
+            "oscillator",
+            "oscillator.mass",
+            "m_v mass",
+            "kg",
+            Kind::Number,
+            Some(3),
+        ),
+        field(
+            "oscillator",
+            "oscillator.frequency",
+            "ω_v frequency",
+            "rad/s",
+            Kind::Number,
+            Some(4),
+        ),
+        field(
+            "oscillator",
+            "oscillator.damping_ratio",
+            "ζ_v damping ratio",
+            "",
+            Kind::Ratio,
+            Some(5),
+        ),
     ]);
     for k in 0..s.trailing.len() {
         let g = format!("vehicle {}", k + 2);
@@ -123,25 +200,85 @@ pub fn fields(s: &Scenario) -> Vec<Field> {
             field(&g, &key("offset"), "offset behind", "m", Kind::Number, None),
             field(&g, &key("kind"), "kind", "", Kind::Choice(KINDS), None),
             field(&g, &key("mass"), "mass", "kg", Kind::Number, None),
-            field(&g, &key("frequency"), "frequency", "rad/s", Kind::Number, None),
-            field(&g, &key("damping_ratio"), "damping ratio", "", Kind::Ratio, None),
+            field(
+                &g,
+                &key("frequency"),
+                "frequency",
+                "rad/s",
+                Kind::Number,
+                None,
+            ),
+            field(
+                &g,
+                &key("damping_ratio"),
+                "damping ratio",
+                "",
+                Kind::Ratio,
+                None,
+            ),
         ]);
     }
     f.extend([
-        field("transit", "transit.speed", "speed", "m/s", Kind::Number, Some(6)),
-        field("analysis", "analysis.modes", "modes m", "", Kind::Count, None),
-        field("analysis", "analysis.gravity", "g gravity", "m/s²", Kind::Number, None),
-        field("analysis", "analysis.tail", "tail after exit", "s", Kind::Number, None),
-        field("analysis", "analysis.max_step", "max time step", "s", Kind::Optional, None),
+        field(
+            "transit",
+            "transit.speed",
+            "speed",
+            "m/s",
+            Kind::Number,
+            Some(6),
+        ),
+        field(
+            "analysis",
+            "analysis.modes",
+            "modes m",
+            "",
+            Kind::Count,
+            None,
+        ),
+        field(
+            "analysis",
+            "analysis.gravity",
+            "g gravity",
+            "m/s²",
+            Kind::Number,
+            None,
+        ),
+        field(
+            "analysis",
+            "analysis.tail",
+            "tail after exit",
+            "s",
+            Kind::Number,
+            None,
+        ),
+        field(
+            "analysis",
+            "analysis.max_step",
+            "max time step",
+            "s",
+            Kind::Optional,
+            None,
+        ),
         field("scenario", "name", "name", "", Kind::Text, None),
-        field("scenario", "description", "description", "", Kind::Text, None),
+        field(
+            "scenario",
+            "description",
+            "description",
+            "",
+            Kind::Text,
+            None,
+        ),
     ]);
     f
 }
 
 fn text_value(s: &Scenario, key: &str) -> Option<String> {
     let trailing_kind = |k: &str| -> Option<VehicleKind> {
-        let index: usize = k.strip_prefix("trailing[")?.strip_suffix("].kind")?.parse().ok()?;
+        let index: usize = k
+            .strip_prefix("trailing[")?
+            .strip_suffix("].kind")?
+            .parse()
+            .ok()?;
         s.trailing.get(index).map(|t| t.kind)
     };
     Some(match key {
@@ -277,7 +414,7 @@ pub fn boundary_names() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::preset::{load_preset, DEFAULT_PRESET};
+    use crate::model::preset::{DEFAULT_PRESET, load_preset};
     use crate::model::set::apply_key;
 
     #[test]
@@ -298,11 +435,17 @@ mod tests {
         let s = load_preset(DEFAULT_PRESET).unwrap();
         let rows = fields(&s);
         let by_key = |k: &str| rows.iter().find(|f| f.key == k).unwrap().clone();
-        assert_eq!(stepped(&s, &by_key("analysis.modes"), Column::Si, true).unwrap(), "13");
+        assert_eq!(
+            stepped(&s, &by_key("analysis.modes"), Column::Si, true).unwrap(),
+            "13"
+        );
         assert_eq!(
             stepped(&s, &by_key("beam.boundary"), Column::Si, true).unwrap(),
             "clamped-clamped"
         );
-        assert_eq!(stepped(&s, &by_key("oscillator.mass"), Column::Pi, true).unwrap(), "0.418");
+        assert_eq!(
+            stepped(&s, &by_key("oscillator.mass"), Column::Pi, true).unwrap(),
+            "0.418"
+        );
     }
 }

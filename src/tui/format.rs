@@ -9,7 +9,13 @@ pub fn num(v: f64) -> String {
 /// `digits` significant digits, trailing zeros dropped.
 pub fn sig(v: f64, digits: usize) -> String {
     if !v.is_finite() {
-        return if v.is_nan() { "NaN".into() } else if v > 0.0 { "inf".into() } else { "-inf".into() };
+        return if v.is_nan() {
+            "NaN".into()
+        } else if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        };
     }
     if v == 0.0 {
         return "0".into();
@@ -41,16 +47,6 @@ fn trim_zeros(text: &str) -> String {
 /// The value in full, as an edit starts from (round-trips exactly).
 pub fn full(v: f64) -> String {
     format!("{v}")
-}
-
-/// A displacement in millimetres: `0.3049 mm`.
-pub fn mm(metres: f64) -> String {
-    format!("{} mm", num(metres * 1e3))
-}
-
-/// An acceleration: `0.5229 m/s²`.
-pub fn accel(v: f64) -> String {
-    format!("{} m/s²", num(v))
 }
 
 /// A signed percentage with one decimal: `-15.6 %`.

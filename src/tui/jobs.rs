@@ -1,16 +1,16 @@
 //! What each lane computes, by library calls only, and the plain data it
 //! hands back for drawing. Everything here runs on a worker thread.
 
-use crate::dynamics::{run_scenario, Control, History, Methods, RunOptions, RunSummary};
+use crate::dynamics::{Control, Methods, RunOptions, RunSummary, plan_grid, run_scenario};
 use crate::error::{Error, Result};
-use crate::modal::{mode_table, ModalBasis, ModeRow};
+use crate::modal::{ModalBasis, ModeRow, mode_table};
 use crate::model::pi::set_pi;
 use crate::model::set::get_number;
 use crate::model::{Boundary, PiGroups, Scenario};
-use crate::study::charts::{mode_shapes, modal_panels, peak_panels, Variant};
-use crate::study::paper::ranges;
-use crate::study::sweep::{set_number, PeakPoint, SweepControl, SweepSpec};
 use crate::study::DEFAULT_MAX_SWEEP_STEPS;
+use crate::study::charts::{Variant, modal_panels, mode_shapes, peak_panels};
+use crate::study::paper::ranges;
+use crate::study::sweep::{PeakPoint, SweepControl, SweepSpec, set_number};
 
 use super::worker::JobContext;
 
@@ -135,8 +135,12 @@ pub struct ResponseData {
     pub acceleration: (Points, Points),
     /// Abscissae of the rail frames, m.
     pub rail_x: Vec<f64>,
+    /// How far behind the lead vehicle each trailing one is, m.
+    pub offsets: Vec<f64>,
     /// Rail frames evenly spread over the window.
     pub frames: Vec<RailFrame>,
+    /// Why there are no histories, when there are none.
+    pub note: Option<String>,
 }
 
 /// A parameter the Peaks tab sweeps.
@@ -239,10 +243,19 @@ pub fn modes(scenario: &Scenario) -> Result<ModesData> {
         .map(|s| s.x.iter().copied().zip(s.y.iter().copied()).collect())
         .collect();
     let (first, second) = curves.split_at(curves.len().min(SHOWN_MODES));
+    // A mode's sign is arbitrary: draw the other boundary's shape with the
+    // sign that best matches the current one, so the two compare.
     let shapes = first
         .iter()
         .cloned()
         .zip(second.iter().cloned())
+        .map(|(mine, mut other)| {
+            let dot: f64 = mine.iter().zip(&other).map(|(a, b)| a.1 * b.1).sum();
+            if dot < 0.0 {
+                other.iter_mut().for_each(|p| p.1 = -p.1);
+            }
+            (mine, other)
+        })
         .collect();
     let table = mode_table(scenario, &ModalBasis::of(scenario));
     Ok(ModesData {
@@ -344,7 +357,11 @@ pub fn decimate(time: &[f64], y: &[f64], max: usize) -> Points {
                 imax = i;
             }
         }
-        let (a, c) = if imin <= imax { (imin, imax) } else { (imax, imin) };
+        let (a, c) = if imin <= imax {
+            (imin, imax)
+        } else {
+            (imax, imin)
+        };
         out.push((time[a], y[a]));
         if c != a {
             out.push((time[c], y[c]));
@@ -353,11 +370,20 @@ pub fn decimate(time: &[f64], y: &[f64], max: usize) -> Points {
     out
 }
 
+/// Memory the two runs' histories may take; longer runs keep peaks only.
+const HISTORY_BUDGET_BYTES: f64 = 512e6;
+
 /// Exact and MSE runs with histories, and the rail frames for scrubbing.
+/// A run whose histories would not fit [`HISTORY_BUDGET_BYTES`] keeps its
+/// peaks only (and says so).
 pub fn response(scenario: &Scenario, ctx: &JobContext) -> Result<ResponseData> {
+    let steps = plan_grid(scenario, RunOptions::default().max_steps).map_or(0, |g| g.steps());
+    // Per instant and method: m modal values and six scalar histories.
+    let bytes = steps as f64 * (scenario.analysis.modes as f64 + 6.0) * 8.0 * 2.0;
+    let keep_history = bytes <= HISTORY_BUDGET_BYTES;
     let progress = |f: f64| ctx.set_progress(0.95 * f);
     let options = RunOptions {
-        keep_history: true,
+        keep_history,
         ..Default::default()
     };
     let run = run_scenario(
@@ -369,51 +395,78 @@ pub fn response(scenario: &Scenario, ctx: &JobContext) -> Result<ResponseData> {
             progress: Some(&progress),
         },
     )?;
-    let missing = || Error::invalid("history", "(none)", "a run that kept its history");
-    let exact_summary = run.report.exact.ok_or_else(missing)?;
-    let mse_summary = run.report.mse.ok_or_else(missing)?;
-    let he: &History = run.exact.as_ref().and_then(|r| r.history.as_ref()).ok_or_else(missing)?;
-    let hm: &History = run.mse.as_ref().and_then(|r| r.history.as_ref()).ok_or_else(missing)?;
+    let missing = || Error::invalid("run", "(no result)", "both methods run");
+    let exact = run.report.exact.ok_or_else(missing)?;
+    let mse = run.report.mse.ok_or_else(missing)?;
+    let mut data = ResponseData {
+        length: scenario.beam.length,
+        duration: scenario.duration(),
+        oscillator: exact.oscillator_acceleration_peak.is_some(),
+        exact,
+        mse,
+        contact: (Vec::new(), Vec::new()),
+        acceleration: (Vec::new(), Vec::new()),
+        rail_x: Vec::new(),
+        offsets: scenario.trailing.iter().map(|t| t.offset).collect(),
+        frames: Vec::new(),
+        note: None,
+    };
+    let histories = run
+        .exact
+        .as_ref()
+        .and_then(|r| r.history.as_ref())
+        .zip(run.mse.as_ref().and_then(|r| r.history.as_ref()));
+    let Some((he, hm)) = histories else {
+        data.note = Some(format!(
+            "peaks only (histories would need {:.1} GB)",
+            bytes / 1e9
+        ));
+        ctx.set_progress(1.0);
+        return Ok(data);
+    };
 
     let basis = ModalBasis::of(scenario);
     let length = scenario.beam.length;
-    let rail_x: Vec<f64> = (0..RAIL_POINTS)
+    data.rail_x = (0..RAIL_POINTS)
         .map(|j| length * j as f64 / (RAIL_POINTS - 1) as f64)
         .collect();
     let n = he.len().min(hm.len());
     let count = n.min(MAX_FRAMES);
-    let mut frames = Vec::with_capacity(count);
     for k in 0..count {
         if ctx.cancelled() {
             return Err(Error::Cancelled);
         }
-        let i = if count <= 1 { 0 } else { k * (n - 1) / (count - 1) };
+        let i = if count <= 1 {
+            0
+        } else {
+            k * (n - 1) / (count - 1)
+        };
         let (qe, qm) = (he.modal_at(i), hm.modal_at(i));
-        frames.push(RailFrame {
+        data.frames.push(RailFrame {
             time: he.time[i],
             position: he.position[i],
-            exact: rail_x.iter().map(|&x| basis.displacement(x, qe)).collect(),
-            mse: rail_x.iter().map(|&x| basis.displacement(x, qm)).collect(),
+            exact: data
+                .rail_x
+                .iter()
+                .map(|&x| basis.displacement(x, qe))
+                .collect(),
+            mse: data
+                .rail_x
+                .iter()
+                .map(|&x| basis.displacement(x, qm))
+                .collect(),
         });
     }
+    data.contact = (
+        decimate(&he.time, &he.contact_displacement, MAX_TRACE_POINTS),
+        decimate(&hm.time, &hm.contact_displacement, MAX_TRACE_POINTS),
+    );
+    data.acceleration = (
+        decimate(&he.time, &he.acceleration, MAX_TRACE_POINTS),
+        decimate(&hm.time, &hm.acceleration, MAX_TRACE_POINTS),
+    );
     ctx.set_progress(1.0);
-    Ok(ResponseData {
-        length,
-        duration: scenario.duration(),
-        oscillator: exact_summary.oscillator_acceleration_peak.is_some(),
-        exact: exact_summary,
-        mse: mse_summary,
-        contact: (
-            decimate(&he.time, &he.contact_displacement, MAX_TRACE_POINTS),
-            decimate(&hm.time, &hm.contact_displacement, MAX_TRACE_POINTS),
-        ),
-        acceleration: (
-            decimate(&he.time, &he.acceleration, MAX_TRACE_POINTS),
-            decimate(&hm.time, &hm.acceleration, MAX_TRACE_POINTS),
-        ),
-        rail_x,
-        frames,
-    })
+    Ok(data)
 }
 
 /// The Peaks tab's data.
@@ -432,7 +485,8 @@ pub fn peaks(scenario: &Scenario, param: SweepParam, ctx: &JobContext) -> Result
     let values = param.values()?;
     let pi = PiGroups::of(scenario);
     // Π7 moves K0; hold K1/K0 as the paper does (Π8 = ratio · Π7).
-    let k1_ratio = (!scenario.foundation.maxwell.is_empty() && pi.pi7 > 0.0).then(|| pi.pi8 / pi.pi7);
+    let k1_ratio =
+        (!scenario.foundation.maxwell.is_empty() && pi.pi7 > 0.0).then(|| pi.pi8 / pi.pi7);
     let apply = move |s: &mut Scenario, v: f64| -> Result<()> {
         match param {
             SweepParam::Modes => set_number(s, "analysis.modes", v),
@@ -472,6 +526,64 @@ pub fn peaks(scenario: &Scenario, param: SweepParam, ctx: &JobContext) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::preset::load_preset;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+    use std::time::{Duration, Instant};
+
+    /// Start `job` on a thread, cancel it once it reports progress, and
+    /// return what it gave and how long it took to stop.
+    fn cancel_when_running<T: Send + 'static>(
+        job: impl FnOnce(&JobContext) -> Result<T> + Send + 'static,
+    ) -> (Result<T>, Duration) {
+        let cancel = Arc::new(AtomicBool::new(false));
+        let progress = Arc::new(AtomicU64::new(0));
+        let ctx = JobContext::new(Arc::clone(&cancel), Arc::clone(&progress));
+        let handle = std::thread::spawn(move || job(&ctx));
+        let watcher = JobContext::new(Arc::clone(&cancel), progress);
+        let deadline = Instant::now() + Duration::from_secs(60);
+        while watcher.progress() == 0.0 && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        assert!(watcher.progress() > 0.0, "the job never started");
+        let asked = Instant::now();
+        cancel.store(true, Ordering::Relaxed);
+        let result = handle.join().expect("no panic");
+        (result, asked.elapsed())
+    }
+
+    /// 200 modes and 4 s after the exit: about 1.7 million steps.
+    fn long_scenario() -> Scenario {
+        let mut s = load_preset("uic60-soft").unwrap();
+        s.analysis.modes = 200;
+        s.analysis.tail = 4.0;
+        s
+    }
+
+    #[test]
+    fn cancel_stops_a_running_response_with_nothing_kept() {
+        let s = long_scenario();
+        let (result, took) = cancel_when_running(move |ctx| response(&s, ctx));
+        assert!(
+            matches!(result, Err(Error::Cancelled)),
+            "{:?}",
+            result.err()
+        );
+        assert!(took < Duration::from_secs(5), "stopped after {took:?}");
+    }
+
+    #[test]
+    fn cancel_stops_a_running_peak_sweep() {
+        let mut s = load_preset("uic60-soft").unwrap();
+        s.analysis.tail = 20.0;
+        let (result, took) = cancel_when_running(move |ctx| peaks(&s, SweepParam::Modes, ctx));
+        assert!(
+            matches!(result, Err(Error::Cancelled)),
+            "{:?}",
+            result.err()
+        );
+        assert!(took < Duration::from_secs(5), "stopped after {took:?}");
+    }
 
     #[test]
     fn decimation_keeps_the_extremes() {

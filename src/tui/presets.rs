@@ -4,10 +4,10 @@
 
 use std::path::PathBuf;
 
-use crate::model::preset::{
-    list_presets, load_preset, save_user_preset, user_preset_path, PresetSource, EMBEDDED,
-};
 use crate::model::Scenario;
+use crate::model::preset::{
+    EMBEDDED, PresetSource, list_presets, load_preset, save_user_preset, user_preset_path,
+};
 
 use super::app::PresetItem;
 
@@ -63,7 +63,11 @@ pub enum SavePlan {
 /// Check a name for saving: refused names give the library's message.
 pub fn plan(name: &str) -> Result<SavePlan, String> {
     let path = user_preset_path(name).map_err(|e| e.to_string())?;
-    Ok(if path.exists() { SavePlan::Exists } else { SavePlan::New })
+    Ok(if path.exists() {
+        SavePlan::Exists
+    } else {
+        SavePlan::New
+    })
 }
 
 /// Save atomically (the library writes a temporary file and renames it).

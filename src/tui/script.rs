@@ -4,6 +4,8 @@
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
+use crate::error::Error;
+
 /// One step of a script.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Step {
@@ -51,7 +53,10 @@ pub fn parse(keys: &str) -> anyhow::Result<Vec<Step>> {
 fn parse_token(token: &str) -> anyhow::Result<Step> {
     let mut chars = token.chars();
     if let (Some(c), None) = (chars.next(), chars.next()) {
-        return Ok(Step::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)));
+        return Ok(Step::Key(KeyEvent::new(
+            KeyCode::Char(c),
+            KeyModifiers::NONE,
+        )));
     }
     let lower = token.to_ascii_lowercase();
     if lower == "<wait>" {
@@ -61,7 +66,14 @@ fn parse_token(token: &str) -> anyhow::Result<Step> {
         .iter()
         .find(|(name, _, _)| *name == lower)
         .map(|&(_, code, modifiers)| Step::Key(KeyEvent::new(code, modifiers)))
-        .ok_or_else(|| anyhow::anyhow!("--keys: bad token {token:?}: expected {}", allowed_tokens()))
+        .ok_or_else(|| {
+            // A railvib::Error, so the command line reports bad input (exit 2).
+            anyhow::Error::new(Error::invalid(
+                "--keys",
+                format!("bad token {token:?}"),
+                allowed_tokens(),
+            ))
+        })
 }
 
 #[cfg(test)]
@@ -72,8 +84,14 @@ mod tests {
     fn characters_named_keys_and_wait() {
         let steps = parse("q 5 <Tab> <wait> <ctrl-c>").unwrap();
         assert_eq!(steps.len(), 5);
-        assert_eq!(steps[0], Step::Key(KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE)));
-        assert_eq!(steps[2], Step::Key(KeyEvent::new(KeyCode::Tab, KeyModifiers::NONE)));
+        assert_eq!(
+            steps[0],
+            Step::Key(KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE))
+        );
+        assert_eq!(
+            steps[2],
+            Step::Key(KeyEvent::new(KeyCode::Tab, KeyModifiers::NONE))
+        );
         assert_eq!(steps[3], Step::Wait);
         assert_eq!(
             steps[4],

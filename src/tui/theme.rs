@@ -6,7 +6,7 @@ use std::borrow::Cow;
 
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::symbols::{border, Marker};
+use ratatui::symbols::{Marker, border};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, BorderType, Borders};
 
@@ -192,7 +192,9 @@ fn cell_ascii(symbol: &str) -> &'static str {
     match symbol {
         "─" | "━" | "═" | "╌" | "┄" => "-",
         "│" | "┃" | "║" | "╎" | "┆" => "|",
-        "┌" | "┐" | "└" | "┘" | "╭" | "╮" | "╰" | "╯" | "├" | "┤" | "┬" | "┴" | "┼" => "+",
+        "┌" | "┐" | "└" | "┘" | "╭" | "╮" | "╰" | "╯" | "├" | "┤" | "┬" | "┴" | "┼" => {
+            "+"
+        }
         "•" | "·" => ".",
         "█" | "▓" | "▒" => "#",
         "░" => "-",
@@ -212,12 +214,11 @@ fn cell_ascii(symbol: &str) -> &'static str {
 
 /// Every printable ASCII character as a static one-character string.
 const ASCII_CHARS: [&str; 95] = [
-    " ", "!", "\"", "#", "$", "%", "&", "'", "(", ")", "*", "+", ",", "-", ".", "/", "0", "1",
-    "2", "3", "4", "5", "6", "7", "8", "9", ":", ";", "<", "=", ">", "?", "@", "A", "B", "C",
-    "D", "E", "F", "G", "H", "I", "J", "K", "L", "M", "N", "O", "P", "Q", "R", "S", "T", "U",
-    "V", "W", "X", "Y", "Z", "[", "\\", "]", "^", "_", "`", "a", "b", "c", "d", "e", "f", "g",
-    "h", "i", "j", "k", "l", "m", "n", "o", "p", "q", "r", "s", "t", "u", "v", "w", "x", "y",
-    "z", "{", "|", "}", "~",
+    " ", "!", "\"", "#", "$", "%", "&", "'", "(", ")", "*", "+", ",", "-", ".", "/", "0", "1", "2",
+    "3", "4", "5", "6", "7", "8", "9", ":", ";", "<", "=", ">", "?", "@", "A", "B", "C", "D", "E",
+    "F", "G", "H", "I", "J", "K", "L", "M", "N", "O", "P", "Q", "R", "S", "T", "U", "V", "W", "X",
+    "Y", "Z", "[", "\\", "]", "^", "_", "`", "a", "b", "c", "d", "e", "f", "g", "h", "i", "j", "k",
+    "l", "m", "n", "o", "p", "q", "r", "s", "t", "u", "v", "w", "x", "y", "z", "{", "|", "}", "~",
 ];
 
 /// Transliterate the Greek letters, super/subscripts and symbols the UI and
@@ -251,7 +252,8 @@ pub fn to_ascii(text: &str) -> String {
             '₀' => "0",
             '₁' => "1",
             '₂' => "2",
-            '·' | '×' => "*",
+            '·' => "*",
+            '×' => "x",
             '−' | '–' | '—' => "-",
             '…' => "...",
             '≥' => ">=",
@@ -270,6 +272,7 @@ pub fn to_ascii(text: &str) -> String {
             '▶' => ">",
             '‖' => "||",
             '°' => "deg",
+            '§' => "S",
             '√' => "sqrt",
             '•' => ".",
             '█' => "#",

@@ -37,6 +37,8 @@ impl App {
             Action::NextTab => self.tab = Tab::at(self.tab.index() + 1),
             Action::PrevTab => self.tab = Tab::at(self.tab.index() + Tab::ALL.len() - 1),
             Action::Back => self.back(),
+            // Presets work from every tab.
+            Action::Presets | Action::Save | Action::Reset => self.update_form(action),
             _ => match self.tab {
                 Tab::Parameters => self.update_form(action),
                 Tab::Modes => {
@@ -55,7 +57,11 @@ impl App {
         if !self.rail.playing || self.tab != Tab::Response {
             return;
         }
-        let n = self.response.data.as_ref().map_or(0, |d| d.value.frames.len());
+        let n = self
+            .response
+            .data
+            .as_ref()
+            .map_or(0, |d| d.value.frames.len());
         if n == 0 {
             return;
         }
@@ -81,7 +87,7 @@ impl App {
     fn cancel(&mut self, lane: Lane) {
         if self.working(lane) {
             self.cancels.push(lane);
-            self.info("cancelling…");
+            self.info(super::app::CANCELLING);
         } else {
             self.info("nothing is running");
         }
@@ -110,13 +116,24 @@ impl App {
                 note,
             } => match action {
                 Action::Back | Action::Presets => {}
-                Action::Up => {
-                    selected = selected.saturating_sub(1);
-                    self.popup = Some(Popup::Presets { items, selected, note });
-                }
-                Action::Down => {
-                    selected = (selected + 1).min(items.len().saturating_sub(1));
-                    self.popup = Some(Popup::Presets { items, selected, note });
+                Action::Up
+                | Action::Down
+                | Action::Home
+                | Action::End
+                | Action::PageUp
+                | Action::PageDown => {
+                    let last = items.len().saturating_sub(1);
+                    selected = match action {
+                        Action::Up => selected.saturating_sub(1),
+                        Action::Down => (selected + 1).min(last),
+                        Action::PageUp | Action::Home => 0,
+                        _ => last,
+                    };
+                    self.popup = Some(Popup::Presets {
+                        items,
+                        selected,
+                        note,
+                    });
                 }
                 Action::Enter => match items.get(selected).map(presets::load) {
                     Some(Ok(scenario)) => {
@@ -131,11 +148,21 @@ impl App {
                     }
                     Some(Err(e)) => {
                         self.error(e);
-                        self.popup = Some(Popup::Presets { items, selected, note });
+                        self.popup = Some(Popup::Presets {
+                            items,
+                            selected,
+                            note,
+                        });
                     }
                     None => {}
                 },
-                _ => self.popup = Some(Popup::Presets { items, selected, note }),
+                _ => {
+                    self.popup = Some(Popup::Presets {
+                        items,
+                        selected,
+                        note,
+                    })
+                }
             },
             Popup::Save { mut editor, error } => match action {
                 Action::Back => self.info("save cancelled"),
@@ -247,14 +274,19 @@ impl App {
                     .iter()
                     .position(|i| i.name == self.preset.name)
                     .unwrap_or(0);
-                self.popup = Some(Popup::Presets { items, selected, note });
+                self.popup = Some(Popup::Presets {
+                    items,
+                    selected,
+                    note,
+                });
             }
             Action::Save => {
-                let suggestion = if crate::model::preset::check_user_preset_name(&self.scenario.name).is_ok() {
-                    self.scenario.name.clone()
-                } else {
-                    format!("{}-mine", self.scenario.name)
-                };
+                let suggestion =
+                    if crate::model::preset::check_user_preset_name(&self.scenario.name).is_ok() {
+                        self.scenario.name.clone()
+                    } else {
+                        format!("{}-mine", self.scenario.name)
+                    };
                 self.popup = Some(Popup::Save {
                     editor: Editor::new(suggestion),
                     error: None,
@@ -296,7 +328,11 @@ impl App {
                 self.set_scenario(candidate);
                 self.form.error = None;
                 let shown = form::shown(&self.scenario, f);
-                let unit = if f.unit.is_empty() { String::new() } else { format!(" {}", f.unit) };
+                let unit = if f.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", f.unit)
+                };
                 self.info(format!("{} = {shown}{unit}", f.key));
             }
             Err(e) => {
@@ -313,7 +349,11 @@ impl App {
     }
 
     fn update_response(&mut self, action: Action) {
-        let n = self.response.data.as_ref().map_or(0, |d| d.value.frames.len());
+        let n = self
+            .response
+            .data
+            .as_ref()
+            .map_or(0, |d| d.value.frames.len());
         let at = self.rail_frame().unwrap_or(0);
         let last = n.saturating_sub(1);
         let frame = match action {
@@ -348,7 +388,10 @@ impl App {
 
     fn update_peaks(&mut self, action: Action) {
         let params = SweepParam::ALL;
-        let i = params.iter().position(|p| *p == self.peaks_param).unwrap_or(0);
+        let i = params
+            .iter()
+            .position(|p| *p == self.peaks_param)
+            .unwrap_or(0);
         match action {
             Action::Left => self.peaks_param = params[(i + params.len() - 1) % params.len()],
             Action::Right => self.peaks_param = params[(i + 1) % params.len()],

@@ -5,9 +5,9 @@
 //! the parameter generation it was computed for. A panic inside a job is
 //! caught and reported as a failure; the lane stays usable.
 
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::sync::mpsc::{channel, Receiver, RecvTimeoutError, Sender};
+use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::Duration;
 
@@ -23,6 +23,17 @@ pub struct JobContext {
 }
 
 impl JobContext {
+    /// A context on these flags (the worker's own, or a test's).
+    pub fn new(cancel: Arc<AtomicBool>, progress: Arc<AtomicU64>) -> JobContext {
+        JobContext { cancel, progress }
+    }
+
+    /// The fraction done so far.
+    #[cfg(test)]
+    pub fn progress(&self) -> f64 {
+        f64::from_bits(self.progress.load(Ordering::Relaxed))
+    }
+
     /// The flag the library's `Control`/`SweepControl` poll.
     pub fn cancel_flag(&self) -> &AtomicBool {
         &self.cancel
@@ -184,10 +195,7 @@ impl<T: Send + 'static> Worker<T> {
 
     /// The next report, waiting up to `timeout`; `None` on timeout.
     pub fn recv_timeout(&self, timeout: Duration) -> Option<Report<T>> {
-        match self.receiver.recv_timeout(timeout) {
-            Ok(r) => Some(r),
-            Err(RecvTimeoutError::Timeout | RecvTimeoutError::Disconnected) => None,
-        }
+        self.receiver.recv_timeout(timeout).ok()
     }
 }
 
@@ -225,10 +233,7 @@ fn lane_loop<T: Send + 'static>(index: usize, lane: &Lane<T>, sender: &Sender<Re
             }
         };
         lane.progress.store(0f64.to_bits(), Ordering::Relaxed);
-        let context = JobContext {
-            cancel,
-            progress: Arc::clone(&lane.progress),
-        };
+        let context = JobContext::new(cancel, Arc::clone(&lane.progress));
         let Queued { id, job } = queued;
         let generation = job.generation;
         let work = job.work;
@@ -288,7 +293,13 @@ mod tests {
     #[test]
     fn a_job_reports_its_result_with_its_generation() {
         let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
-        let id = w.submit(0, Job { generation: 7, work: Box::new(|_| Ok(42)) });
+        let id = w.submit(
+            0,
+            Job {
+                generation: 7,
+                work: Box::new(|_| Ok(42)),
+            },
+        );
         let r = wait_for(&w, id);
         assert_eq!(r.generation, 7);
         assert!(matches!(r.outcome, Outcome::Done(42)));
@@ -297,12 +308,24 @@ mod tests {
     #[test]
     fn a_panicking_job_is_a_failure_and_the_lane_keeps_working() {
         let mut w: Worker<u32> = Worker::spawn(&["a"]).unwrap();
-        let id = w.submit(0, Job { generation: 1, work: Box::new(|_| panic!("boom")) });
+        let id = w.submit(
+            0,
+            Job {
+                generation: 1,
+                work: Box::new(|_| panic!("boom")),
+            },
+        );
         match wait_for(&w, id).outcome {
             Outcome::Failed(msg) => assert!(msg.contains("boom"), "{msg}"),
             other => panic!("expected a failure, got {other:?}"),
         }
-        let id = w.submit(0, Job { generation: 2, work: Box::new(|_| Ok(1)) });
+        let id = w.submit(
+            0,
+            Job {
+                generation: 2,
+                work: Box::new(|_| Ok(1)),
+            },
+        );
         assert!(matches!(wait_for(&w, id).outcome, Outcome::Done(1)));
     }
 
@@ -359,8 +382,20 @@ mod tests {
         while !started.load(Ordering::SeqCst) {
             std::thread::sleep(Duration::from_millis(1));
         }
-        let second = w.submit(0, Job { generation: 2, work: Box::new(|_| Ok(2)) });
-        let third = w.submit(0, Job { generation: 3, work: Box::new(|_| Ok(3)) });
+        let second = w.submit(
+            0,
+            Job {
+                generation: 2,
+                work: Box::new(|_| Ok(2)),
+            },
+        );
+        let third = w.submit(
+            0,
+            Job {
+                generation: 3,
+                work: Box::new(|_| Ok(3)),
+            },
+        );
         gate.store(true, Ordering::SeqCst);
         let r = wait_for(&w, third);
         assert!(matches!(r.outcome, Outcome::Done(3)));

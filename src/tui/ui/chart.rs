@@ -2,11 +2,11 @@
 //! as log10(x) with decade labels (ratatui's `Chart` has no log axis), two
 //! or three labels per axis, solid / dotted / point styles per the theme.
 
+use ratatui::Frame;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph};
-use ratatui::Frame;
 
 use super::super::format;
 use super::super::theme::{Theme, Tone};
@@ -36,7 +36,11 @@ pub struct Curve {
 impl Curve {
     /// A curve from points.
     pub fn new(points: Vec<(f64, f64)>, look: Look, style: Style) -> Curve {
-        Curve { points, look, style }
+        Curve {
+            points,
+            look,
+            style,
+        }
     }
 }
 
@@ -53,6 +57,10 @@ pub struct Plot {
     pub x_range: Option<(f64, f64)>,
     /// Fixed y range (data range otherwise).
     pub y_range: Option<(f64, f64)>,
+    /// Logarithmic y axis.
+    pub y_log: bool,
+    /// No x-axis labels (small multiples whose x range the title gives).
+    pub bare_x: bool,
     /// Curves that do not widen the ranges (cursors spanning the plot).
     pub overlays: Vec<Curve>,
 }
@@ -66,21 +74,26 @@ impl Plot {
             x_log: false,
             x_range: None,
             y_range: None,
+            y_log: false,
+            bare_x: false,
             overlays: Vec::new(),
         }
     }
 }
 
 /// Points as plotted: finite, and x → log10 x on a log axis.
-fn transform(points: &[(f64, f64)], x_log: bool) -> Vec<(f64, f64)> {
+fn transform(points: &[(f64, f64)], x_log: bool, y_log: bool) -> Vec<(f64, f64)> {
+    let lg = |v: f64, log: bool| if log { v.log10() } else { v };
     points
         .iter()
-        .filter(|(x, y)| x.is_finite() && y.is_finite() && (!x_log || *x > 0.0))
-        .map(|&(x, y)| (if x_log { x.log10() } else { x }, y))
+        .filter(|(x, y)| {
+            x.is_finite() && y.is_finite() && (!x_log || *x > 0.0) && (!y_log || *y > 0.0)
+        })
+        .map(|&(x, y)| (lg(x, x_log), lg(y, y_log)))
         .collect()
 }
 
-fn span_of(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub fn span_of(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     values.fold(None, |acc, v| match acc {
         None => Some((v, v)),
         Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
@@ -88,14 +101,23 @@ fn span_of(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
 }
 
 /// A range padded so curves do not sit on the frame, never empty.
-fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
+pub fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
     let width = hi - lo;
     if width > 0.0 {
-        (lo - 0.05 * width, hi + 0.05 * width)
+        // Not below zero when the data are not.
+        let below = lo - 0.05 * width;
+        let below = if lo >= 0.0 { below.max(0.0) } else { below };
+        (below, hi + 0.05 * width)
     } else {
         let d = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
         (lo - d, hi + d)
     }
+}
+
+/// A log10 range padded by 5 % of its width (any sign).
+fn padded_log((lo, hi): (f64, f64)) -> (f64, f64) {
+    let width = (hi - lo).max(0.02);
+    (lo - 0.05 * width, hi + 0.05 * width)
 }
 
 /// Evenly spaced labels from `lo` to `hi`.
@@ -104,7 +126,11 @@ fn linear_labels(lo: f64, hi: f64, count: usize) -> Vec<String> {
     (0..count)
         .map(|i| {
             let v = lo + (hi - lo) * i as f64 / (count - 1) as f64;
-            let v = if v.abs() < 1e-9 * (hi - lo).abs() { 0.0 } else { v };
+            let v = if v.abs() < 1e-9 * (hi - lo).abs() {
+                0.0
+            } else {
+                v
+            };
             format::sig(v, 3)
         })
         .collect()
@@ -137,7 +163,9 @@ fn decades(lo: f64, hi: f64, max: usize) -> ((f64, f64), Vec<String>) {
         stride += 1;
     }
     a = b - stride * ((span + stride - 1) / stride);
-    let labels = (0..=(b - a) / stride).map(|i| decade(a + i * stride)).collect();
+    let labels = (0..=(b - a) / stride)
+        .map(|i| decade(a + i * stride))
+        .collect();
     ((a as f64, b as f64), labels)
 }
 
@@ -147,12 +175,12 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
     let data: Vec<Vec<(f64, f64)>> = plot
         .curves
         .iter()
-        .map(|c| transform(&c.points, plot.x_log))
+        .map(|c| transform(&c.points, plot.x_log, plot.y_log))
         .collect();
     let overlays: Vec<Vec<(f64, f64)>> = plot
         .overlays
         .iter()
-        .map(|c| transform(&c.points, plot.x_log))
+        .map(|c| transform(&c.points, plot.x_log, plot.y_log))
         .collect();
     let xs = span_of(data.iter().flatten().map(|p| p.0));
     let ys = span_of(data.iter().flatten().map(|p| p.1));
@@ -172,14 +200,32 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
             .x_range
             .map(|(a, b)| (a.log10(), b.log10()))
             .unwrap_or(xs);
-        decades(lo, hi, (inner_w / 9).clamp(2, 6))
+        // ratatui spaces labels evenly only with 2 or 3 of them.
+        decades(lo, hi, 3)
     } else {
         let (lo, hi) = plot.x_range.unwrap_or(xs);
         let (lo, hi) = if hi > lo { (lo, hi) } else { padded((lo, hi)) };
         ((lo, hi), linear_labels(lo, hi, x_count))
     };
-    let (y_lo, y_hi) = plot.y_range.unwrap_or_else(|| padded(ys));
-    let y_labels = linear_labels(y_lo, y_hi, y_count);
+    let ((y_lo, y_hi), y_labels) = if plot.y_log {
+        // Fitted to the data (not snapped to decades) so curves fill the
+        // height; labels are the values at the ends and the geometric middle.
+        let (lo, hi) = plot
+            .y_range
+            .map(|(a, b)| (a.log10(), b.log10()))
+            .unwrap_or_else(|| padded_log(ys));
+        let labels = (0..y_count)
+            .map(|i| {
+                let v = lo + (hi - lo) * i as f64 / (y_count - 1).max(1) as f64;
+                format::sig(10f64.powf(v), 3)
+            })
+            .collect();
+        ((lo, hi), labels)
+    } else {
+        let (lo, hi) = plot.y_range.unwrap_or_else(|| padded(ys));
+        ((lo, hi), linear_labels(lo, hi, y_count))
+    };
+    let x_labels = if plot.bare_x { Vec::new() } else { x_labels };
 
     let marker_of = |look: Look| match look {
         Look::Solid => theme.line_marker(),
@@ -237,6 +283,9 @@ mod tests {
         let ((a, b), labels) = decades((6.71e-4f64).log10(), (0.671f64).log10(), 6);
         assert_eq!((a, b), (-4.0, 0.0));
         assert_eq!(labels, ["1e-4", "1e-3", "0.01", "0.1", "1"]);
+        let ((a, b), labels) = decades(2.6, 3.85, 3);
+        assert_eq!((a, b), (2.0, 4.0));
+        assert_eq!(labels, ["100", "1e3", "1e4"]);
         let ((a, b), labels) = decades(-3.2, -0.2, 3);
         assert_eq!((a, b), (-4.0, 0.0));
         assert_eq!(labels, ["1e-4", "0.01", "1"]);
@@ -244,7 +293,16 @@ mod tests {
 
     #[test]
     fn non_finite_points_are_dropped() {
-        let p = transform(&[(1.0, f64::NAN), (f64::INFINITY, 1.0), (0.0, 1.0), (10.0, 2.0)], true);
+        let p = transform(
+            &[
+                (1.0, f64::NAN),
+                (f64::INFINITY, 1.0),
+                (0.0, 1.0),
+                (10.0, 2.0),
+            ],
+            true,
+            false,
+        );
         assert_eq!(p, vec![(1.0, 2.0)]);
     }
 }

@@ -10,10 +10,10 @@ mod peaks;
 mod popup;
 mod response;
 
+use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Wrap};
-use ratatui::Frame;
 
 use super::app::{App, LaneState, LaneStatus, Request, Tab};
 use super::theme::{Theme, Tone};
@@ -109,7 +109,12 @@ fn status_bar(frame: &mut Frame, area: Rect, app: &App) {
 
 /// One line saying what a lane is doing: a gauge while it works, "stale"
 /// when its data answers older parameters, the error when it failed.
-pub fn lane_line<T>(theme: &Theme, lane: &LaneState<T>, current: Request, what: &str) -> Line<'static> {
+pub fn lane_line<T>(
+    theme: &Theme,
+    lane: &LaneState<T>,
+    current: Request,
+    what: &str,
+) -> Line<'static> {
     let stale = lane.stale(current);
     let mut spans = Vec::new();
     match &lane.status {
@@ -123,7 +128,10 @@ pub fn lane_line<T>(theme: &Theme, lane: &LaneState<T>, current: Request, what: 
             ));
         }
         LaneStatus::Done if !stale => {
-            spans.push(theme.span(&format!("{} {what}: up to date", theme.glyph("✓", "ok")), Tone::Good));
+            spans.push(theme.span(
+                &format!("{} {what}: up to date", theme.glyph("✓", "ok")),
+                Tone::Good,
+            ));
         }
         LaneStatus::Done => spans.push(theme.span(&format!("{what}: done"), Tone::Good)),
         LaneStatus::Cancelled => spans.push(theme.span(
@@ -131,7 +139,10 @@ pub fn lane_line<T>(theme: &Theme, lane: &LaneState<T>, current: Request, what: 
             Tone::Stale,
         )),
         LaneStatus::Failed(msg) => {
-            spans.push(theme.span(&format!("{} {what} failed: {msg}", theme.glyph("✗", "x")), Tone::Error));
+            spans.push(theme.span(
+                &format!("{} {what} failed: {msg}", theme.glyph("✗", "x")),
+                Tone::Error,
+            ));
         }
     }
     if stale {
@@ -143,22 +154,32 @@ pub fn lane_line<T>(theme: &Theme, lane: &LaneState<T>, current: Request, what: 
 /// A text gauge `██████░░░░` (or `######----`).
 pub fn gauge(theme: &Theme, fraction: f64, width: usize) -> Span<'static> {
     let filled = ((fraction.clamp(0.0, 1.0) * width as f64).round() as usize).min(width);
-    let (on, off) = if theme.ascii { ("#", "-") } else { ("█", "░") };
+    let (on, off) = if theme.ascii {
+        ("#", "-")
+    } else {
+        ("█", "░")
+    };
     Span::styled(
         format!("{}{}", on.repeat(filled), off.repeat(width - filled)),
         theme.style(Tone::Exact),
     )
 }
 
-/// The legend line for exact vs MSE charts.
-pub fn method_legend(theme: &Theme) -> Vec<Span<'static>> {
-    let (solid, dotted, block) = if theme.ascii { ("*", "o", "#") } else { ("⣿", "•", "█") };
+/// The legend line for exact vs MSE charts; `marker` says what the marker
+/// is, `line` whether it is drawn as a vertical line (else a block).
+pub fn method_legend(theme: &Theme, marker: &str, line: bool) -> Vec<Span<'static>> {
+    let (solid, dotted, block) = match (theme.ascii, line) {
+        (true, false) => ("*", "o", "#"),
+        (true, true) => ("*", "o", "|"),
+        (false, false) => ("⣿", "•", "█"),
+        (false, true) => ("⣿", "•", "⡇"),
+    };
     vec![
         theme.span(solid, Tone::Exact),
         theme.span(" exact  ", Tone::Normal),
         theme.span(dotted, Tone::Mse),
         theme.span(" MSE  ", Tone::Normal),
         theme.span(block, Tone::Marker),
-        theme.span(" current", Tone::Normal),
+        theme.span(&format!(" {marker}"), Tone::Normal),
     ]
 }

@@ -2,10 +2,10 @@
 //! (solid) with the other classic one overlaid (dotted), as in the paper's
 //! Fig. 4, and the table of ω, ω̃ and ζ̃ per mode in SI and × T0.
 
+use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Cell, Paragraph, Row, Table};
-use ratatui::Frame;
 
 use super::super::app::App;
 use super::super::format;
@@ -22,7 +22,10 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
         .data
         .as_ref()
         .map_or(6, |d| d.value.table.len().min(12)) as u16;
-    let table_h = (table_rows + 3).min(area.height / 2).max(5);
+    // At least six rows (the modes drawn); more when the screen allows.
+    let table_h = (table_rows + 3)
+        .min((area.height / 2).saturating_sub(2))
+        .max(9);
     let [status, shapes, table] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(6),
@@ -54,22 +57,47 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
             let Some((mine, other)) = d.shapes.get(i) else {
                 continue;
             };
-            let gamma = d.table.get(i).map_or(String::new(), |m| format!(", γ = {}", format::num(m.gamma)));
+            let gamma = d
+                .table
+                .get(i)
+                .map_or(String::new(), |m| format!(", γ = {}", format::num(m.gamma)));
             let mut plot = Plot::new(format!(" mode {}{gamma} ", i + 1));
             plot.x_range = Some((0.0, 1.0));
-            plot.curves.push(Curve::new(other.clone(), Look::Dotted, t.style(Tone::Dim)));
-            plot.curves.push(Curve::new(mine.clone(), Look::Solid, t.mode_style(i)));
+            plot.bare_x = true;
+            let top = mine
+                .iter()
+                .chain(other.iter())
+                .map(|p| p.1.abs())
+                .filter(|v| v.is_finite())
+                .fold(0.0, f64::max);
+            if top > 0.0 {
+                plot.y_range = Some((-1.1 * top, 1.1 * top));
+            }
+            plot.curves
+                .push(Curve::new(other.clone(), Look::Dotted, t.style(Tone::Dim)));
+            plot.curves
+                .push(Curve::new(mine.clone(), Look::Solid, t.mode_style(i)));
             chart::render(frame, *cell, &plot, t);
         }
     }
 
     let header = Row::new(
-        ["mode", "γ_i", "ω_i rad/s", "ω_i T0", "ω̃_i rad/s", "ω̃_i T0", "ζ̃_i"]
-            .into_iter()
-            .map(|h| Cell::from(t.span(h, Tone::Dim))),
+        [
+            "mode",
+            "γ_i",
+            "ω_i rad/s",
+            "ω_i T0",
+            "ω̃_i rad/s",
+            "ω̃_i T0",
+            "ζ̃_i",
+        ]
+        .into_iter()
+        .map(|h| Cell::from(t.span(h, Tone::Dim))),
     );
     let visible = table.height.saturating_sub(3) as usize;
-    let offset = app.modes_scroll.min(d.table.len().saturating_sub(visible.max(1)));
+    let offset = app
+        .modes_scroll
+        .min(d.table.len().saturating_sub(visible.max(1)));
     let body: Vec<Row> = d
         .table
         .iter()
@@ -93,10 +121,28 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
             Tone::Accent,
         ),
         t.span(
-            &format!("rows {}-{} of {}, j/k scroll ", offset + 1, offset + visible.min(d.table.len()), d.table.len()),
+            &format!(
+                "rows {}-{} of {}, j/k scroll ",
+                offset + 1,
+                offset + visible.min(d.table.len()),
+                d.table.len()
+            ),
             Tone::Dim,
         ),
     ]);
-    let widths = [Constraint::Length(5), Constraint::Length(8), Constraint::Min(10), Constraint::Min(9), Constraint::Min(10), Constraint::Min(9), Constraint::Min(9)];
-    frame.render_widget(Table::new(body, widths).header(header).block(t.block(title)), table);
+    let widths = [
+        Constraint::Length(5),
+        Constraint::Length(8),
+        Constraint::Min(10),
+        Constraint::Min(9),
+        Constraint::Min(10),
+        Constraint::Min(9),
+        Constraint::Min(9),
+    ];
+    frame.render_widget(
+        Table::new(body, widths)
+            .header(header)
+            .block(t.block(title)),
+        table,
+    );
 }

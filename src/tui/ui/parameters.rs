@@ -2,11 +2,11 @@
 //! group side by side; the focused cell highlighted; a refused value
 //! marked) and a box describing the selected field or what was refused.
 
+use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Cell, Paragraph, Row, Table, Wrap};
-use ratatui::Frame;
 
 use crate::model::{PiGroups, Scales};
 
@@ -62,11 +62,21 @@ fn editor_line(t: &Theme, e: &Editor) -> Line<'static> {
         return Line::from(Span::styled(e.text.clone(), t.selected()));
     }
     let (before, under, after) = e.parts();
-    let under = if under.is_empty() { " ".to_string() } else { under };
+    let under = if under.is_empty() {
+        " ".to_string()
+    } else {
+        under
+    };
     Line::from(vec![
-        Span::styled(before, t.style(Tone::Accent).add_modifier(Modifier::UNDERLINED)),
+        Span::styled(
+            before,
+            t.style(Tone::Accent).add_modifier(Modifier::UNDERLINED),
+        ),
         Span::styled(under, Style::default().add_modifier(Modifier::REVERSED)),
-        Span::styled(after, t.style(Tone::Accent).add_modifier(Modifier::UNDERLINED)),
+        Span::styled(
+            after,
+            t.style(Tone::Accent).add_modifier(Modifier::UNDERLINED),
+        ),
     ])
 }
 
@@ -77,7 +87,11 @@ fn draw_table(frame: &mut Frame, area: Rect, app: &App) {
     let rows = form::fields(s);
     let selected = app.form.row.min(rows.len().saturating_sub(1));
     let visible = area.height.saturating_sub(3) as usize;
-    let offset = if visible == 0 { selected } else { (selected + 1).saturating_sub(visible) };
+    let offset = if visible == 0 {
+        selected
+    } else {
+        (selected + 1).saturating_sub(visible)
+    };
     let column = app.form.column.0;
     let mut previous_group = offset
         .checked_sub(1)
@@ -105,7 +119,7 @@ fn draw_table(frame: &mut Frame, area: Rect, app: &App) {
             } else {
                 t.span(" ", Tone::Normal)
             };
-            let editing = is_sel && app.form.editor.as_ref();
+            let editing = app.form.editor.as_ref().filter(|_| is_sel);
             let value_cell = |col: Column, text: String| -> Cell<'static> {
                 match editing {
                     Some(e) if focus == col => Cell::from(editor_line(t, e)),
@@ -129,17 +143,19 @@ fn draw_table(frame: &mut Frame, area: Rect, app: &App) {
                 Cell::from(t.span(&pi_name, Tone::Accent)),
                 value_cell(Column::Pi, pi_value),
             ])
-            .style(if is_sel { Style::default().add_modifier(Modifier::BOLD) } else { Style::default() })
+            .style(if is_sel {
+                Style::default().add_modifier(Modifier::BOLD)
+            } else {
+                Style::default()
+            })
         })
         .collect();
-    let header = Row::new(vec!["", "group", "field", "SI value", "unit", "Π", "Π value"]
-        .into_iter()
-        .map(|h| Cell::from(t.span(h, Tone::Dim))));
-    let count = format!(
-        " {}/{} ",
-        selected + 1,
-        rows.len()
+    let header = Row::new(
+        vec!["", "group", "field", "SI value", "unit", "Π", "Π value"]
+            .into_iter()
+            .map(|h| Cell::from(t.span(h, Tone::Dim))),
     );
+    let count = format!(" {}/{} ", selected + 1, rows.len());
     let title = Line::from(vec![
         t.span(" Scenario ", Tone::Accent),
         t.span("SI ↔ Π: editing either side updates the other", Tone::Dim),
@@ -190,13 +206,16 @@ fn draw_detail(frame: &mut Frame, area: Rect, app: &App, t: &Theme) {
         ])),
         None => {
             let hint = if app.form.editor.is_some() {
-                "typing: Enter applies, Esc cancels, Backspace/←→ change the old value"
+                "typing: Enter applies, Esc cancels, Backspace ←/→ change the old value"
             } else {
-                "Enter edit  +/- step  ←→ SI/Π  p presets  s save  r reset  ? help"
+                "Enter edit  +/- step  ←/→ SI/Π  p presets  s save  r reset  ? help"
             };
             lines.push(Line::from(t.span(hint, Tone::Dim)));
         }
     }
     let block = t.block(Line::from(t.span(" Field ", Tone::Accent)));
-    frame.render_widget(Paragraph::new(lines).wrap(Wrap { trim: true }).block(block), area);
+    frame.render_widget(
+        Paragraph::new(lines).wrap(Wrap { trim: true }).block(block),
+        area,
+    );
 }

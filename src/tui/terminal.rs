@@ -1,0 +1,93 @@
+//! The real terminal: raw mode and the alternate screen through
+//! `ratatui::try_init` (whose panic hook restores the terminal), restored
+//! again on every way out; crossterm polled on the UI thread only.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use ratatui::crossterm::event::{self, Event};
+
+use super::TuiOptions;
+use super::app::App;
+use super::event_loop::{self, Input, Source};
+use super::jobs::Lane;
+
+/// The animation's frame time.
+const TICK: Duration = Duration::from_millis(80);
+/// How often to look at the worker when nothing moves.
+const IDLE: Duration = Duration::from_millis(250);
+
+/// Keys and resizes from crossterm, ticks in between.
+struct Crossterm {
+    last_tick: Instant,
+}
+
+impl Source for Crossterm {
+    fn next(&mut self, app: &App) -> anyhow::Result<Input> {
+        let busy = app.rail.playing || Lane::ALL.iter().any(|&l| app.working(l));
+        let period = if busy { TICK } else { IDLE };
+        let timeout = period.saturating_sub(self.last_tick.elapsed());
+        if event::poll(timeout)? {
+            return Ok(match event::read()? {
+                Event::Key(key) => Input::Key(key),
+                _ => Input::Redraw,
+            });
+        }
+        self.last_tick = Instant::now();
+        Ok(Input::Tick)
+    }
+
+    fn live(&self) -> bool {
+        true
+    }
+}
+
+/// Restores the terminal when dropped (normal return, error or unwinding).
+struct Restore;
+
+impl Drop for Restore {
+    fn drop(&mut self) {
+        ratatui::restore();
+    }
+}
+
+type Hook = Box<dyn Fn(&std::panic::PanicHookInfo<'_>) + Sync + Send + 'static>;
+
+/// Keep ratatui's panic hook (restore, then print) for the UI thread only:
+/// a panic on a worker thread is caught there and shown in the UI, and must
+/// neither leave the alternate screen nor print over it. Returns the hook to
+/// put back on exit.
+fn scope_panic_hook() -> Arc<Hook> {
+    let ui_thread = std::thread::current().id();
+    let ratatui_hook: Arc<Hook> = Arc::new(std::panic::take_hook());
+    let hook = Arc::clone(&ratatui_hook);
+    std::panic::set_hook(Box::new(move |info| {
+        if std::thread::current().id() == ui_thread {
+            hook(info);
+        }
+    }));
+    ratatui_hook
+}
+
+/// Run the TUI on the real terminal until the user quits.
+pub fn run(options: &TuiOptions) -> anyhow::Result<()> {
+    let mut app = App::new(options)?;
+    let mut worker = event_loop::spawn_worker()?;
+    let mut terminal = match ratatui::try_init() {
+        Ok(t) => t,
+        Err(e) => {
+            ratatui::restore();
+            anyhow::bail!("cannot open the terminal UI: {e} (is this a terminal? try --headless)");
+        }
+    };
+    let restore = Restore;
+    let previous = scope_panic_hook();
+    let mut source = Crossterm {
+        last_tick: Instant::now(),
+    };
+    let result = event_loop::run(&mut terminal, &mut app, &mut worker, &mut source);
+    drop(worker);
+    drop(restore);
+    std::panic::set_hook(Box::new(move |info| previous(info)));
+    result
+}
