@@ -1,0 +1,858 @@
+//! Bad input, everywhere (presets, `--set`, command-line flags): a message
+//! naming the field, the value and what is allowed; exit code 2; nothing on
+//! stdout; never a panic; refused within a second. Runaway work is refused
+//! before it starts, with the count it would need. A non-finite or exploding
+//! state stops a run with an error naming the step and the time.
+//!
+//! The bad inputs are one table ([`cases`]); rows that show a bug in src/
+//! are kept apart, in `#[ignore = "bug: …"]` tests below the table.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use assert_cmd::Command;
+use railvib::model::preset::EMBEDDED;
+
+/// What a finished command gave, and how long it took.
+struct Out {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+    elapsed: Duration,
+}
+
+/// `railvib ARGS` with an empty `RAILVIB_CONFIG_DIR`, killed after `kill_after`.
+fn railvib(args: &[String], kill_after: Duration) -> Out {
+    let config = tempfile::tempdir().expect("temp dir");
+    let mut cmd = Command::cargo_bin("railvib").expect("the railvib binary is built");
+    cmd.env("RAILVIB_CONFIG_DIR", config.path())
+        .args(args)
+        .timeout(kill_after);
+    let started = Instant::now();
+    let out = cmd.output().expect("railvib runs");
+    Out {
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        elapsed: started.elapsed(),
+    }
+}
+
+/// One bad input: the arguments and the texts the message must contain
+/// (the field, the value as given, and what is allowed).
+struct Case {
+    args: Vec<String>,
+    needles: Vec<String>,
+}
+
+fn case(args: &[&str], needles: &[&str]) -> Case {
+    Case {
+        args: args.iter().map(|s| s.to_string()).collect(),
+        needles: needles.iter().map(|s| s.to_string()).collect(),
+    }
+}
+
+/// Check the contract for one bad input; `Err` says every way it failed.
+fn check(case: &Case, time_limit: Duration) -> Result<(), String> {
+    let out = railvib(&case.args, Duration::from_secs(20));
+    let mut problems = Vec::new();
+    if out.code != Some(2) {
+        problems.push(format!("exit code {:?}, want 2", out.code));
+    }
+    if !out.stdout.is_empty() {
+        problems.push(format!(
+            "stdout is not empty: {:?}",
+            &out.stdout[..out.stdout.len().min(200)]
+        ));
+    }
+    if out.stderr.trim().is_empty() {
+        problems.push("no message on stderr".into());
+    }
+    if out.stderr.contains("panicked") {
+        problems.push("panicked".into());
+    }
+    for n in &case.needles {
+        if !out.stderr.contains(n.as_str()) {
+            problems.push(format!("message lacks {n:?}"));
+        }
+    }
+    if out.elapsed > time_limit {
+        problems.push(format!(
+            "took {:.2} s (limit {:.1} s)",
+            out.elapsed.as_secs_f64(),
+            time_limit.as_secs_f64()
+        ));
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "railvib {:?}: {}\n    stderr: {}",
+            case.args,
+            problems.join("; "),
+            out.stderr.trim()
+        ))
+    }
+}
+
+/// Run every case, the first with a 2-second allowance (a cold start), the
+/// rest with 1 second, and report every failure at once.
+fn check_all(cases: &[Case]) {
+    let failures: Vec<String> = cases
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| {
+            let limit = Duration::from_secs(if i == 0 { 2 } else { 1 });
+            check(c, limit).err()
+        })
+        .collect();
+    assert!(
+        failures.is_empty(),
+        "{} of {} bad inputs broke the contract:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
+}
+
+/// The embedded default preset's TOML text (with its comments and layout).
+fn preset_text() -> &'static str {
+    EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "uic60-soft")
+        .expect("uic60-soft is embedded")
+        .1
+}
+
+/// 1-based number of the first line starting with `prefix`.
+fn line_of(text: &str, prefix: &str) -> usize {
+    text.lines()
+        .position(|l| l.trim_start().starts_with(prefix))
+        .unwrap_or_else(|| panic!("no line starting with {prefix:?}"))
+        + 1
+}
+
+/// Replace the first line starting with `prefix` by `with` (None deletes it).
+fn edit_line(text: &str, prefix: &str, with: Option<&str>) -> String {
+    let n = line_of(text, prefix);
+    text.lines()
+        .enumerate()
+        .filter_map(|(i, l)| if i + 1 == n { with } else { Some(l) })
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n"
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p: PathBuf = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+/// Fields that must be finite and > 0.
+const POSITIVE: [&str; 12] = [
+    "beam.density",
+    "beam.youngs_modulus",
+    "beam.area",
+    "beam.second_moment",
+    "beam.length",
+    "foundation.maxwell[0].stiffness",
+    "foundation.maxwell[0].relaxation_time",
+    "oscillator.mass",
+    "oscillator.frequency",
+    "transit.speed",
+    "analysis.gravity",
+    "analysis.max_step",
+];
+
+/// Fields that must be finite and ≥ 0.
+const NON_NEGATIVE: [&str; 3] = [
+    "foundation.equilibrium_modulus",
+    "oscillator.damping_ratio",
+    "analysis.tail",
+];
+
+/// Π groups that must be > 0, and those that must be ≥ 0.
+const PI_POSITIVE: [&str; 6] = ["pi1", "pi3", "pi4", "pi6", "pi8", "pi9"];
+const PI_NON_NEGATIVE: [&str; 3] = ["pi2", "pi5", "pi7"];
+
+/// `--set` of every physical field and Π group to a value outside its range.
+fn set_cases() -> Vec<Case> {
+    let mut cases = Vec::new();
+    let mut add = |key: &str, value: &str, allowed: &str| {
+        let assignment = format!("{key}={value}");
+        cases.push(case(
+            &["run", "--set", &assignment],
+            &[&format!("{key} = {value}"), allowed],
+        ));
+    };
+    for key in POSITIVE.iter().chain(&PI_POSITIVE) {
+        add(key, "-1", "> 0");
+        add(key, "0", "> 0");
+        add(key, "NaN", "finite");
+        add(key, "inf", "finite");
+    }
+    for key in NON_NEGATIVE.iter().chain(&PI_NON_NEGATIVE) {
+        // Π2 and Π5 are damping ratios: their message states the ratio's range.
+        let floor = if ["pi2", "pi5"].contains(key) {
+            "damping ratio in [0,"
+        } else {
+            "≥ 0"
+        };
+        add(key, "-1", floor);
+        add(key, "NaN", "finite");
+        add(key, "-inf", "finite");
+    }
+    add("beam.damping_ratio", "-0.5", "[0, 1)");
+    add("beam.damping_ratio", "1", "[0, 1)");
+    add("beam.damping_ratio", "nan", "finite");
+    add("oscillator.damping_ratio", "11", "[0, 10]");
+    add("analysis.modes", "0", "1 to 200");
+    add("analysis.modes", "100000", "1 to 200");
+    cases
+}
+
+/// Everything else: unknown names, malformed assignments, broken preset
+/// files, flag values, budgets, studies, the headless TUI.
+fn other_cases(dir: &Path) -> Vec<Case> {
+    let text = preset_text();
+    let syntax = write(
+        dir,
+        "syntax.toml",
+        &edit_line(text, "[oscillator]", Some("[oscillator")),
+    );
+    let syntax_line = line_of(text, "[oscillator]").to_string();
+    let unknown = write(
+        dir,
+        "unknown-key.toml",
+        &text.replacen("length = ", "lenght = ", 1),
+    );
+    let unknown_line = line_of(text, "length = ").to_string();
+    let section = write(
+        dir,
+        "unknown-section.toml",
+        &text.replacen("[transit]", "[transitt]", 1),
+    );
+    let missing = write(
+        dir,
+        "missing.toml",
+        &edit_line(text, "youngs_modulus", None),
+    );
+    let boundary = write(
+        dir,
+        "boundary.toml",
+        &text.replacen("\"simply-supported\"", "\"hinged\"", 1),
+    );
+    let nan = write(
+        dir,
+        "nan.toml",
+        &edit_line(text, "density", Some("density = nan")),
+    );
+    let negative_modes = write(
+        dir,
+        "modes.toml",
+        &edit_line(text, "modes", Some("modes = -4")),
+    );
+    let elastic = {
+        let start = line_of(text, "[[foundation.maxwell]]");
+        let kept: Vec<&str> = text
+            .lines()
+            .enumerate()
+            .filter(|(i, _)| !(start - 1..start + 2).contains(i))
+            .map(|(_, l)| l)
+            .collect();
+        let t = kept.join("\n");
+        assert!(!t.contains("maxwell") && !t.contains("relaxation_time"));
+        write(dir, "elastic.toml", &t)
+    };
+    let empty = write(dir, "empty.toml", "");
+    let nowhere = "/nonexistent/dir/file.csv";
+    vec![
+        // --set syntax
+        case(
+            &["run", "--set", "oscillator.mass"],
+            &["--set", "oscillator.mass", "no '=' found"],
+        ),
+        case(&["run", "--set", "=500"], &["--set", "=500", "key"]),
+        case(
+            &["run", "--set", "oscilator.mass=500"],
+            &["oscilator.mass", "did you mean oscillator.mass"],
+        ),
+        case(&["run", "--set", "pi10=1"], &["pi10", "pi1"]),
+        case(
+            &["run", "--set", "oscillator.mass=abc"],
+            &["oscillator.mass", "abc", "a number"],
+        ),
+        case(
+            &["run", "--set", "oscillator.mass=1,5"],
+            &["oscillator.mass", "1,5", "a number"],
+        ),
+        case(
+            &["run", "--set", "oscillator.mass="],
+            &["oscillator.mass", "a number"],
+        ),
+        case(
+            &["run", "--set", "oscillator.mass=1e400"],
+            &["oscillator.mass", "1e400", "finite"],
+        ),
+        case(
+            &["run", "--set", "analysis.modes=1.5"],
+            &["analysis.modes", "1.5", "whole number"],
+        ),
+        case(
+            &["run", "--set", "beam.boundary=hinged"],
+            &[
+                "beam.boundary",
+                "hinged",
+                "simply-supported",
+                "clamped-clamped",
+            ],
+        ),
+        case(
+            &["run", "--set", "oscillator.kind=bogie"],
+            &["oscillator.kind", "bogie", "oscillator", "force"],
+        ),
+        case(
+            &["run", "--set", "foundation.maxwell[3].stiffness=1"],
+            &["foundation.maxwell[3].stiffness", "3", "0 to 0"],
+        ),
+        case(&["run", "--set", "name="], &["name", "non-empty"]),
+        // presets
+        case(
+            &["run", "--preset", "uic60-sfot"],
+            &["uic60-sfot", "did you mean", "uic60-soft"],
+        ),
+        case(
+            &["run", "--preset", "no-such-thing"],
+            &["no-such-thing", "uic60-soft", "uic60-stiff"],
+        ),
+        case(
+            &["show", "--preset", &syntax],
+            &[&syntax, &format!("line {syntax_line}"), "column"],
+        ),
+        case(
+            &["show", "--preset", &unknown],
+            &[
+                "lenght",
+                &format!("line {unknown_line}"),
+                "column",
+                "did you mean `length`",
+            ],
+        ),
+        case(
+            &["show", "--preset", &section],
+            &["transitt", "line", "column", "did you mean `transit`"],
+        ),
+        case(
+            &["show", "--preset", &missing],
+            &[&missing, "missing field", "youngs_modulus"],
+        ),
+        case(
+            &["show", "--preset", &boundary],
+            &["hinged", "line", "column", "simply-supported"],
+        ),
+        case(
+            &["show", "--preset", &nan],
+            &["beam.density", "NaN", "finite"],
+        ),
+        case(
+            &["show", "--preset", &negative_modes],
+            &["-4", "line", "column"],
+        ),
+        case(&["show", "--preset", &empty], &["missing field", "line"]),
+        case(
+            &["run", "--preset", &elastic, "--set", "pi8=0.5"],
+            &["pi8", "0.5", "purely elastic"],
+        ),
+        case(
+            &["run", "--preset", &elastic, "--set", "pi9=0.01"],
+            &["pi9", "0.01", "purely elastic"],
+        ),
+        // flags
+        case(&["modes", "--modes", "0"], &["--modes", "0", "1 to 200"]),
+        case(
+            &["modes", "--modes", "100000"],
+            &["--modes", "100000", "1 to 200"],
+        ),
+        case(&["run", "--modes", "201"], &["--modes", "201", "1 to 200"]),
+        case(&["modes", "--modes", "abc"], &["--modes", "abc"]),
+        case(&["run", "--format", "xml"], &["--format", "xml", "json"]),
+        case(&["run", "--method", "all"], &["--method", "all", "exact"]),
+        case(&["run", "--scheme", "slow"], &["--scheme", "slow", "fast"]),
+        case(&["run", "--frobnicate"], &["--frobnicate"]),
+        case(
+            &["run", "--scheme", "reference", "--modes", "61"],
+            &["analysis.modes", "61", "reference"],
+        ),
+        case(
+            &["run", "--history", nowhere],
+            &["--history", nowhere, "written"],
+        ),
+        // budgets
+        case(
+            &["run", "--max-steps", "10"],
+            &["time steps", "10", "--max-steps"],
+        ),
+        case(
+            &["run", "--set", "transit.speed=0.001"],
+            &["time steps", "2000000", "--max-steps"],
+        ),
+        case(
+            &["run", "--set", "analysis.tail=100000"],
+            &["time steps", "2000000", "--max-steps"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "0.1", "--to", "0.3", "--points", "0",
+            ],
+            &["--points", "0", "1 to 10000"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "0.1", "--to", "0.3", "--points", "100000",
+            ],
+            &["--points", "100000", "1 to 10000"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "-1", "--to", "0.3", "--points", "3", "--log",
+            ],
+            &["--from", "-1", "> 0"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "0.1", "--to", "0", "--points", "3", "--log",
+            ],
+            &["--to", "0", "> 0"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "nan", "--to", "0.3", "--points", "3",
+            ],
+            &["--from", "NaN", "finite"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "-1", "--to", "0.3", "--points", "3",
+            ],
+            &["pi3", "-1", "> 0"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "nosuch", "--from", "1", "--to", "2", "--points", "3",
+            ],
+            &["nosuch"],
+        ),
+        case(
+            &["sweep", "--from", "1", "--to", "2", "--points", "3"],
+            &["--param"],
+        ),
+        case(
+            &[
+                "sweep",
+                "--param",
+                "transit.speed",
+                "--from",
+                "0.05",
+                "--to",
+                "0.06",
+                "--points",
+                "100",
+            ],
+            &["sweep time steps", "50000000"],
+        ),
+        case(
+            &[
+                "sweep", "--param", "pi3", "--from", "0.1", "--to", "0.3", "--points", "10000",
+                "--modes", "200",
+            ],
+            &["sweep time steps", "50000000"],
+        ),
+        case(
+            &[
+                "sweep",
+                "--param",
+                "pi3",
+                "--from",
+                "0.1",
+                "--to",
+                "0.3",
+                "--points",
+                "3",
+                "--max-total-steps",
+                "100",
+            ],
+            &["sweep time steps", "100"],
+        ),
+        // studies
+        case(&["study", "fig99"], &["fig99", "fig4", "fig10"]),
+        case(&["study", "all"], &["all", "--svg-dir"]),
+        case(
+            &["study", "fig4", "--svg", "/nonexistent/dir/fig4.svg"],
+            &["--svg", "/nonexistent/dir/fig4.svg"],
+        ),
+        // the headless TUI
+        case(
+            &["tui", "--headless", "--size", "0x0", "--keys", "q"],
+            &["--size", "0x0", "WxH"],
+        ),
+        case(
+            &["tui", "--headless", "--size", "80by24", "--keys", "q"],
+            &["--size", "80by24", "WxH"],
+        ),
+        case(
+            &["tui", "--headless", "--size", "80x24", "--keys", "<bogus>"],
+            &["--keys", "<bogus>"],
+        ),
+        case(
+            &["tui", "--headless", "--preset", "uic60-sfot", "--keys", "q"],
+            &["uic60-sfot", "uic60-soft"],
+        ),
+    ]
+}
+
+/// Every bad input of the table exits 2 within a second, with nothing on
+/// stdout, no panic, and a message naming the field, the value and what is allowed.
+#[test]
+fn every_bad_input_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cases = other_cases(dir.path());
+    cases.extend(set_cases());
+    assert!(cases.len() >= 30);
+    check_all(&cases);
+}
+
+/// All whole numbers in a text (for reading counts out of messages).
+fn integers(text: &str) -> Vec<f64> {
+    text.split(|c: char| !c.is_ascii_digit())
+        .filter(|w| !w.is_empty())
+        .filter_map(|w| w.parse().ok())
+        .collect()
+}
+
+/// Steps a scenario takes, as `show --format json` plans them.
+fn planned_steps(sets: &[&str]) -> f64 {
+    let mut args: Vec<String> = vec!["show".into(), "--format".into(), "json".into()];
+    for s in sets {
+        args.push("--set".into());
+        args.push(s.to_string());
+    }
+    let out = railvib(&args, Duration::from_secs(20));
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    v["derived"]["steps"]
+        .as_f64()
+        .expect("show reports derived.steps")
+}
+
+/// A refused run states the number of steps it would need (within 1 % of
+/// the grid `show` plans) and the limit in force.
+#[test]
+fn a_refused_run_states_the_steps_it_would_need() {
+    for (sets, max_steps) in [
+        (vec![], Some("10")),
+        (vec!["transit.speed=0.001"], None),
+        (vec!["analysis.modes=60"], Some("1000")),
+    ] {
+        let needed = planned_steps(&sets);
+        let mut args: Vec<String> = vec!["run".into()];
+        for s in &sets {
+            args.push("--set".into());
+            args.push(s.to_string());
+        }
+        if let Some(m) = max_steps {
+            args.push("--max-steps".into());
+            args.push(m.into());
+        }
+        let out = railvib(&args, Duration::from_secs(20));
+        assert_eq!(out.code, Some(2), "{args:?}: {}", out.stderr);
+        assert!(out.stdout.is_empty());
+        let limit = max_steps.unwrap_or("2000000");
+        assert!(out.stderr.contains(limit), "{}", out.stderr);
+        assert!(
+            integers(&out.stderr)
+                .iter()
+                .any(|&n| n >= needed && n <= needed * 1.01),
+            "{args:?}: no count near {needed} in {}",
+            out.stderr
+        );
+    }
+}
+
+/// The parts of "numerical fault at step N (t = T s)".
+fn step_and_time(message: &str) -> Option<(usize, f64)> {
+    let rest = &message[message.find("step ")? + 5..];
+    let step: usize = rest
+        .split(|c: char| !c.is_ascii_digit())
+        .next()?
+        .parse()
+        .ok()?;
+    let rest = &message[message.find("t = ")? + 4..];
+    let time: f64 = rest.split_whitespace().next()?.parse().ok()?;
+    Some((step, time))
+}
+
+/// Valid but extreme inputs that make the state explode or go non-finite
+/// stop the run with an error naming the step and the time (exit 1, other
+/// failure), in every output format: never NaN or a number on stdout.
+#[test]
+fn an_exploding_run_is_stopped_with_step_and_time() {
+    // (analysis.gravity=1e300 is refused up front now: its scales underflow.)
+    for set in ["oscillator.mass=1e300"] {
+        for format in ["json", "csv", "text"] {
+            let args: Vec<String> = ["run", "--set", set, "--format", format]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+            let out = railvib(&args, Duration::from_secs(20));
+            assert_eq!(out.code, Some(1), "{args:?}: {}", out.stderr);
+            assert!(out.stdout.is_empty(), "{args:?}: {}", out.stdout);
+            assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
+            let (step, time) = step_and_time(&out.stderr)
+                .unwrap_or_else(|| panic!("no step and time in {:?}", out.stderr));
+            assert!(step >= 1, "{}", out.stderr);
+            assert!(time > 0.0 && time <= 1.0 + 1e-9, "{}", out.stderr);
+            assert!(out.elapsed < Duration::from_secs(2));
+        }
+    }
+}
+
+/// The library: `simulate` on a model whose first mode's ω was corrupted to
+/// NaN (or ∞) through its public fields returns `Error::Numerical` with a
+/// step ≥ 1 and a time inside the window, for both schemes — not NaN peaks.
+#[test]
+fn simulate_reports_a_corrupted_model_as_a_numerical_fault() {
+    use railvib::dynamics::{DynamicModel, Method, plan_grid};
+    use railvib::{Control, Error, RunOptions, Scheme, load_preset, simulate};
+
+    let s = load_preset("uic60-soft").unwrap();
+    let grid = plan_grid(&s, usize::MAX).unwrap();
+    for bad in [f64::NAN, f64::INFINITY] {
+        for method in [Method::Exact, Method::Mse] {
+            for scheme in [Scheme::Fast, Scheme::Reference] {
+                let mut model = DynamicModel::new(&s, method);
+                model.modes[0].omega = bad;
+                let options = RunOptions {
+                    scheme,
+                    ..RunOptions::default()
+                };
+                let result = std::panic::catch_unwind(|| {
+                    simulate(&model, &grid, &options, Control::default())
+                });
+                let result = result.unwrap_or_else(|_| {
+                    panic!("simulate panicked on ω = {bad} ({method:?}, {scheme:?})")
+                });
+                match result {
+                    Err(Error::Numerical { step, time, what }) => {
+                        assert!(step >= 1, "step {step}: {what}");
+                        assert!(
+                            time.is_finite() && time > 0.0 && time <= s.duration() + 1e-9,
+                            "t = {time}"
+                        );
+                        let text = Error::Numerical { step, time, what }.to_string();
+                        assert!(text.contains(&format!("step {step}")), "{text}");
+                    }
+                    other => panic!(
+                        "ω = {bad}, {method:?}, {scheme:?}: want Error::Numerical, got {other:?}"
+                    ),
+                }
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Bugs found in src/: each test states the contract and fails until fixed.
+// ---------------------------------------------------------------------------
+
+/// A transit shorter than ~1e-12 s (`transit.speed=1e14`, `pi6=1e-13`) is
+/// refused by name (exit 2) instead of panicking on an empty time grid.
+#[test]
+fn a_vanishing_travel_time_is_refused_not_a_panic() {
+    check_all(&[
+        case(
+            &["run", "--set", "transit.speed=1e14"],
+            &["transit.speed", "1e14"],
+        ),
+        case(&["run", "--set", "pi6=1e-13"], &["pi6", "1e-13"]),
+        case(
+            &[
+                "sweep",
+                "--param",
+                "transit.speed",
+                "--from",
+                "1e14",
+                "--to",
+                "1e15",
+                "--points",
+                "2",
+            ],
+            &["transit.speed"],
+        ),
+    ]);
+}
+
+/// `sweep --param` with a key that is not numeric or not known names
+/// `--param` (not `--set`) and does not suggest the very key it refuses.
+#[test]
+fn a_bad_sweep_param_is_named_as_such() {
+    let args = |p: &str| {
+        [
+            "sweep", "--param", p, "--from", "1", "--to", "2", "--points", "3",
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    for p in ["beam.boundary", "oscillator.kind", "nosuch"] {
+        let out = railvib(&args(p), Duration::from_secs(20));
+        assert_eq!(out.code, Some(2));
+        assert!(out.stderr.contains("--param"), "{p}: {}", out.stderr);
+        assert!(
+            !out.stderr.contains(&format!("did you mean {p}?")),
+            "{p}: {}",
+            out.stderr
+        );
+    }
+}
+
+/// The sweep budget's message names the flag that raises it: `--max-total-steps`
+/// (raising `--max-steps`, which it names now, changes nothing).
+#[test]
+fn the_sweep_budget_names_its_own_flag() {
+    let sweep = [
+        "sweep",
+        "--param",
+        "transit.speed",
+        "--from",
+        "0.05",
+        "--to",
+        "0.06",
+        "--points",
+        "100",
+        "--max-steps",
+        "100000000",
+    ];
+    check_all(&[case(&sweep, &["sweep time steps", "--max-total-steps"])]);
+}
+
+/// `--max-steps N` with N the exact number of steps the run takes (as its
+/// own JSON reports) is accepted: the budget is "exceed", not "come near".
+#[test]
+fn a_run_needing_exactly_the_budget_is_accepted() {
+    let out = railvib(&["run".to_string()], Duration::from_secs(20));
+    assert_eq!(out.code, Some(0));
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+    let steps = v["exact"]["steps"].as_u64().unwrap().to_string();
+    let out = railvib(
+        &["run".into(), "--max-steps".into(), steps.clone()],
+        Duration::from_secs(20),
+    );
+    assert_eq!(
+        out.code,
+        Some(0),
+        "--max-steps {steps} refused: {}",
+        out.stderr
+    );
+}
+
+/// A modes sweep is work too: 10 000 points of 200 modes is refused before it
+/// starts (it otherwise runs for minutes) — exit 2 within a second.
+#[test]
+fn a_huge_modes_sweep_is_refused() {
+    check_all(&[case(
+        &[
+            "sweep",
+            "--param",
+            "pi3",
+            "--from",
+            "0.1",
+            "--to",
+            "0.3",
+            "--points",
+            "10000",
+            "--quantity",
+            "modes",
+            "--modes",
+            "200",
+        ],
+        &["--points"],
+    )]);
+}
+
+/// The run budget bounds the work, not just the step count: the dense
+/// reference scheme at 40 modes (13 500 steps of an O((3m)³) update) is
+/// either refused within a second or finishes within 10 s.
+#[test]
+fn the_reference_scheme_budget_bounds_the_work() {
+    let args: Vec<String> = ["run", "--scheme", "reference", "--modes", "40"]
+        .map(String::from)
+        .to_vec();
+    let out = railvib(&args, Duration::from_secs(15));
+    let refused_fast = out.code == Some(2) && out.elapsed < Duration::from_secs(1);
+    let finished = out.code == Some(0) && out.elapsed < Duration::from_secs(10);
+    assert!(
+        refused_fast || finished,
+        "exit {:?} after {:.1} s: {}",
+        out.code,
+        out.elapsed.as_secs_f64(),
+        out.stderr
+    );
+}
+
+/// A Π group that is refused is named as the user typed it (`pi2`, `pi5`),
+/// not only as the field it maps to.
+#[test]
+fn a_refused_pi_group_is_named() {
+    check_all(&[
+        case(&["run", "--set", "pi2=1"], &["pi2", "1"]),
+        case(&["run", "--set", "pi5=11"], &["pi5", "11"]),
+    ]);
+}
+
+/// A preset file that is not UTF-8 text is bad input (exit 2), not an
+/// internal failure.
+#[test]
+fn a_binary_preset_file_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("binary.toml");
+    std::fs::write(&path, [0xff, 0xfe, 0x00, 0x80]).unwrap();
+    let p = path.to_str().unwrap();
+    check_all(&[case(&["show", "--preset", p], &[p, "UTF-8"])]);
+}
+
+/// Extreme but accepted values never put non-finite numbers in the output
+/// (JSON null, CSV inf/NaN): either all numbers are finite or the input is
+/// refused by name with exit 2.
+#[test]
+#[ignore = "bug: modes --set beam.length=1e-300 prints \"omega\": null; modes --set analysis.gravity=1e-300 --format csv prints inf; run --set analysis.gravity=1e-300 prints \"pi4\": null (src/modal, src/model/pi.rs)"]
+fn extreme_values_never_give_non_finite_output() {
+    let runs: [&[&str]; 4] = [
+        &["modes", "--set", "beam.length=1e-300"],
+        &[
+            "modes",
+            "--set",
+            "analysis.gravity=1e-300",
+            "--format",
+            "csv",
+        ],
+        &["modes", "--set", "foundation.maxwell[0].stiffness=1e300"],
+        &["run", "--set", "analysis.gravity=1e-300"],
+    ];
+    let mut failures = Vec::new();
+    for args in runs {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let out = railvib(&args, Duration::from_secs(20));
+        let non_finite = ["null", "inf", "NaN"]
+            .iter()
+            .any(|w| out.stdout.contains(w));
+        let ok =
+            (out.code == Some(0) && !non_finite) || (out.code == Some(2) && out.stdout.is_empty());
+        if !ok {
+            failures.push(format!(
+                "{args:?}: exit {:?}, non-finite in stdout: {non_finite}",
+                out.code
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,114 @@
+//! Presets in the TUI, through the built binary so each run gets its own
+//! user preset directory (`RAILVIB_CONFIG_DIR`): save as a new user preset,
+//! asked before overwriting one, never over an embedded one; the picker
+//! lists both kinds; an unreadable directory gives a message, not a crash.
+
+use std::path::Path;
+use std::process::Command;
+
+fn tui(config: &Path, keys: &str) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(["tui", "--headless", "--size", "120x40", "--keys", keys])
+        .env("RAILVIB_CONFIG_DIR", config)
+        .env_remove("NO_COLOR")
+        .output()
+        .expect("run railvib");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn typed(text: &str) -> String {
+    text.chars().map(String::from).collect::<Vec<_>>().join(" ")
+}
+
+#[test]
+fn save_as_a_user_preset_then_asked_before_overwriting() {
+    let dir = tempfile::tempdir().unwrap();
+    // Change the mass (row 11) by +10 %, then save as my-case.
+    let keys = format!("j j j j j j j j j j j + s {} <enter>", typed("my-case"));
+    let (code, frame, err) = tui(dir.path(), &keys);
+    assert_eq!(code, 0, "{err}");
+    assert!(frame.contains("saved user preset my-case"), "{frame}");
+    let file = dir.path().join("presets").join("my-case.toml");
+    let saved = railvib::load_preset(file.to_str().unwrap()).expect("the saved preset loads");
+    assert_eq!(saved.name, "my-case");
+    let base = railvib::load_preset("uic60-soft").unwrap();
+    assert!((saved.oscillator.mass - 1.1 * base.oscillator.mass).abs() < 1e-3);
+    let no_temporaries = std::fs::read_dir(dir.path().join("presets"))
+        .unwrap()
+        .all(|e| e.unwrap().file_name().to_string_lossy().ends_with(".toml"));
+    assert!(no_temporaries, "written atomically, nothing left behind");
+
+    // Saving again under that name asks; "n" keeps the file.
+    let before = std::fs::read_to_string(&file).unwrap();
+    let (_, frame, _) = tui(dir.path(), &format!("s {} <enter>", typed("my-case")));
+    assert!(frame.contains("exists already"), "{frame}");
+    let (_, frame, _) = tui(dir.path(), &format!("s {} <enter> n", typed("my-case")));
+    assert!(frame.contains("not saved"), "{frame}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), before);
+    // "y" replaces it (with the unchanged mass this time).
+    let (_, frame, _) = tui(dir.path(), &format!("s {} <enter> y", typed("my-case")));
+    assert!(frame.contains("saved user preset my-case"), "{frame}");
+    let again = railvib::load_preset(file.to_str().unwrap()).unwrap();
+    assert!((again.oscillator.mass - base.oscillator.mass).abs() < 1e-9);
+
+    // The picker lists it as a user preset, and loads it.
+    let (_, frame, _) = tui(dir.path(), "p");
+    assert!(
+        frame.contains("my-case") && frame.contains("user"),
+        "{frame}"
+    );
+    assert!(
+        frame.contains("uic60-stiff") && frame.contains("embedded"),
+        "{frame}"
+    );
+    let (_, frame, _) = tui(dir.path(), "p G <enter>");
+    assert!(frame.contains("loaded preset my-case"), "{frame}");
+}
+
+#[test]
+fn an_embedded_name_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, frame, _) = tui(dir.path(), &format!("s {} <enter>", typed("uic60-soft")));
+    assert!(
+        frame.contains("embedded presets are never overwritten"),
+        "{frame}"
+    );
+    assert!(!dir.path().join("presets").join("uic60-soft.toml").exists());
+}
+
+#[test]
+fn an_unreadable_preset_directory_gives_a_message() {
+    let dir = tempfile::tempdir().unwrap();
+    // `presets` is a file, not a directory: listing it fails.
+    std::fs::write(dir.path().join("presets"), "not a directory").unwrap();
+    let (code, frame, err) = tui(dir.path(), "p");
+    assert_eq!(code, 0, "{err}");
+    assert!(frame.contains("user presets unavailable"), "{frame}");
+    assert!(
+        frame.contains("uic60-soft"),
+        "embedded presets still listed\n{frame}"
+    );
+    let (code, frame, _) = tui(dir.path(), &format!("s {} <enter>", typed("mine")));
+    assert_eq!(code, 0);
+    assert!(frame.contains("not saved"), "{frame}");
+}
+
+#[test]
+fn reset_goes_back_to_the_preset() {
+    let dir = tempfile::tempdir().unwrap();
+    let (_, frame, _) = tui(dir.path(), "j j j j j j j j j j j + + r");
+    assert!(frame.contains("reset to preset uic60-soft"), "{frame}");
+    assert!(!frame.contains("(modified)"), "{frame}");
+}
+
+#[test]
+fn a_bad_key_token_exits_2_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _, err) = tui(dir.path(), "2 <nope>");
+    assert_eq!(code, 2);
+    assert!(err.contains("<nope>") && err.contains("<wait>"), "{err}");
+}
