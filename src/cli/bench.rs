@@ -44,8 +44,10 @@ fn solver_ms(
     methods: Methods,
     repeat: usize,
 ) -> Result<(f64, usize)> {
+    // Benchmarks measure; they are not refused by the step budget.
     let opts = RunOptions {
         scheme,
+        max_steps: usize::MAX,
         ..RunOptions::default()
     };
     let mut samples = Vec::new();

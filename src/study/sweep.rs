@@ -61,11 +61,14 @@ impl SweepSpec {
         let n = self.points;
         Ok((0..n)
             .map(|i| {
-                let f = if n == 1 {
-                    0.0
-                } else {
-                    i as f64 / (n - 1) as f64
-                };
+                // The ends are the numbers given, not exp(ln(·)) of them.
+                if i == 0 {
+                    return self.from;
+                }
+                if i == n - 1 {
+                    return self.to;
+                }
+                let f = i as f64 / (n - 1) as f64;
                 if self.log {
                     (self.from.ln() + f * (self.to.ln() - self.from.ln())).exp()
                 } else {
