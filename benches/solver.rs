@@ -6,10 +6,7 @@
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use railvib::dynamics::{Control, Methods, RunOptions, Scheme, run_scenario};
 use railvib::model::set::apply_key;
-use railvib::study::charts::{Variant, modal_panels, peak_panels};
-use railvib::study::paper::ranges;
-use railvib::study::sweep::set_number;
-use railvib::study::{DEFAULT_MAX_SWEEP_STEPS, Figure, SweepControl, SweepSpec, study};
+use railvib::study::{Figure, workload};
 use railvib::{Scenario, load_preset};
 
 fn base() -> Scenario {
@@ -68,13 +65,7 @@ fn studies(c: &mut Criterion) {
     g.bench_function("all_seven", |b| {
         b.iter(|| {
             for f in Figure::ALL {
-                study(
-                    f,
-                    &RunOptions::default(),
-                    DEFAULT_MAX_SWEEP_STEPS,
-                    SweepControl::default(),
-                )
-                .expect("study");
+                workload::figure(f).expect("study");
             }
         })
     });
@@ -86,63 +77,15 @@ fn tui_recompute(c: &mut Criterion) {
     apply_key(&mut s, "pi3", "0.2").expect("edit");
     let mut g = c.benchmark_group("tui_recompute");
     g.sample_size(10);
-    let pi9 = SweepSpec {
-        param: "pi9".into(),
-        from: ranges::PI9.0,
-        to: ranges::PI9.1,
-        points: 61,
-        log: true,
-    }
-    .values()
-    .expect("range");
-    g.bench_function("frequencies_pi9", |b| {
-        b.iter(|| {
-            modal_panels(
-                &[Variant {
-                    label: "current",
-                    scenario: s.clone(),
-                }],
-                "pi9",
-                "Π9",
-                &pi9,
-                true,
-                6,
-            )
-            .expect("panels")
-        })
+    g.bench_function("modes", |b| b.iter(|| workload::modes_tab(&s)));
+    g.bench_function("frequencies", |b| {
+        b.iter(|| workload::frequencies_tab(&s).expect("panels"))
     });
     g.bench_function("response", |b| {
-        b.iter(|| {
-            let opts = RunOptions {
-                keep_history: true,
-                ..RunOptions::default()
-            };
-            run_scenario(&s, Methods::Both, &opts, Control::default()).expect("run")
-        })
+        b.iter(|| workload::response_tab(&s).expect("run"))
     });
-    let pi3 = SweepSpec {
-        param: "pi3".into(),
-        from: ranges::PI3.0,
-        to: ranges::PI3.1,
-        points: 9,
-        log: false,
-    }
-    .values()
-    .expect("range");
     g.bench_function("peaks_pi3", |b| {
-        b.iter(|| {
-            peak_panels(
-                &s,
-                &|s, v| set_number(s, "pi3", v),
-                &pi3,
-                "Π3",
-                false,
-                &RunOptions::default(),
-                DEFAULT_MAX_SWEEP_STEPS,
-                SweepControl::default(),
-            )
-            .expect("peaks")
-        })
+        b.iter(|| workload::peaks_tab(&s).expect("peaks"))
     });
     g.finish();
 }

@@ -8,14 +8,10 @@ use super::args::BenchArgs;
 use super::table;
 use crate::dynamics::{Control, Methods, RunOptions, Scheme, run_scenario};
 use crate::error::Result;
-use crate::modal::{ModalBasis, mode_table};
 use crate::model::Scenario;
 use crate::model::preset::{DEFAULT_PRESET, load_preset};
 use crate::model::set::apply_key;
-use crate::study::charts::{Variant, modal_panels, mode_shapes, peak_panels};
-use crate::study::paper::ranges;
-use crate::study::sweep::set_number;
-use crate::study::{DEFAULT_MAX_SWEEP_STEPS, Figure, SweepControl, SweepSpec, study};
+use crate::study::{Figure, workload};
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -147,15 +143,7 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
     }
     let mut total = 0.0;
     for f in Figure::ALL {
-        let ms = time_ms(r.min(3), || {
-            study(
-                f,
-                &RunOptions::default(),
-                DEFAULT_MAX_SWEEP_STEPS,
-                SweepControl::default(),
-            )
-            .map(|_| ())
-        })?;
+        let ms = time_ms(r.min(3), || workload::figure(f))?;
         total += ms;
         row(format!("study {} (end to end)", f.name()), ms, None);
     }
@@ -164,80 +152,22 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
     // What the TUI recomputes after an edit, tab by tab.
     let mut edited = base.clone();
     apply_key(&mut edited, "pi3", "0.2")?;
-    row(
-        "TUI recompute: Modes tab".into(),
-        time_ms(r, || {
-            mode_shapes(&edited, &[edited.beam.boundary], 6);
-            mode_table(&edited, &ModalBasis::of(&edited));
+    let tabs: [(&str, &dyn Fn() -> Result<()>); 4] = [
+        ("Modes tab", &|| {
+            workload::modes_tab(&edited);
             Ok(())
-        })?,
-        None,
-    );
-    let pi1 = SweepSpec {
-        param: "pi1".into(),
-        from: ranges::PI1.0,
-        to: ranges::PI1.1,
-        points: 41,
-        log: false,
+        }),
+        ("Frequencies tab", &|| workload::frequencies_tab(&edited)),
+        ("Response tab (both methods, histories)", &|| {
+            workload::response_tab(&edited).map(|_| ())
+        }),
+        ("Peaks tab (Π3, 9 points, both methods)", &|| {
+            workload::peaks_tab(&edited)
+        }),
+    ];
+    for (name, f) in tabs {
+        row(format!("TUI recompute: {name}"), time_ms(r, f)?, None);
     }
-    .values()?;
-    let pi9 = SweepSpec {
-        param: "pi9".into(),
-        from: ranges::PI9.0,
-        to: ranges::PI9.1,
-        points: 61,
-        log: true,
-    }
-    .values()?;
-    row(
-        "TUI recompute: Frequencies tab".into(),
-        time_ms(r, || {
-            let v = [Variant {
-                label: "current",
-                scenario: edited.clone(),
-            }];
-            modal_panels(&v, "pi1", "Π1", &pi1, false, 6)?;
-            modal_panels(&v, "pi9", "Π9", &pi9, true, 6)?;
-            Ok(())
-        })?,
-        None,
-    );
-    row(
-        "TUI recompute: Response tab (both methods, histories)".into(),
-        time_ms(r, || {
-            let opts = RunOptions {
-                keep_history: true,
-                ..RunOptions::default()
-            };
-            run_scenario(&edited, Methods::Both, &opts, Control::default()).map(|_| ())
-        })?,
-        None,
-    );
-    let pi3 = SweepSpec {
-        param: "pi3".into(),
-        from: ranges::PI3.0,
-        to: ranges::PI3.1,
-        points: 9,
-        log: false,
-    }
-    .values()?;
-    row(
-        "TUI recompute: Peaks tab (Π3, 9 points, both methods)".into(),
-        time_ms(r, || {
-            peak_panels(
-                &edited,
-                &|s, v| set_number(s, "pi3", v),
-                &pi3,
-                "Π3",
-                false,
-                &RunOptions::default(),
-                DEFAULT_MAX_SWEEP_STEPS,
-                SweepControl::default(),
-            )
-            .map(|_| ())
-        })?,
-        None,
-    );
     Ok(format!(
         "railvib bench: medians of {r} runs on {}; release build\n{}",
         machine(),

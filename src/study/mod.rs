@@ -6,6 +6,7 @@ mod figure;
 pub mod paper;
 mod svg;
 pub mod sweep;
+pub mod workload;
 
 pub use figure::{LineStyle, Panel, Series, Study};
 pub use paper::{Figure, study};

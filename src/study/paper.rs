@@ -103,21 +103,10 @@ pub fn paper_case_stiff() -> Result<Scenario> {
     Ok(s)
 }
 
-/// Π7 with Π8 = 0.35 Π7, as the paper holds K1/K0 fixed.
-fn set_foundation(s: &mut Scenario, pi7: f64) -> Result<()> {
+/// Π7 with Π8 = 0.35 Π7, as the paper holds K1/K0 fixed (its Fig. 9).
+pub fn set_foundation(s: &mut Scenario, pi7: f64) -> Result<()> {
     set_pi(s, 7, pi7)?;
     set_pi(s, 8, ranges::K1_OVER_K0 * pi7)
-}
-
-fn range(param: &str, (from, to): (f64, f64), points: usize, log: bool) -> Result<Vec<f64>> {
-    SweepSpec {
-        param: param.into(),
-        from,
-        to,
-        points,
-        log,
-    }
-    .values()
 }
 
 /// Compute a figure (peak studies run in parallel, with `options`' scheme).
@@ -146,7 +135,7 @@ pub fn study(
     };
     let (caption, panels) = match figure {
         Figure::Fig4 => {
-            let values = range("pi1", ranges::PI1, 41, false)?;
+            let values = SweepSpec::range("pi1", ranges::PI1, 41, false)?;
             let variants = [
                 Variant {
                     label: "SS",
@@ -180,7 +169,7 @@ pub fn study(
             )
         }
         Figure::Fig5 => {
-            let values = range("pi9", ranges::PI9, 61, true)?;
+            let values = SweepSpec::range("pi9", ranges::PI9, 61, true)?;
             let variants = [
                 Variant {
                     label: "soft",
@@ -214,7 +203,7 @@ pub fn study(
             "Peaks against Π3 (oscillator mass); exact solid, MSE dashed",
             peaks(
                 &|s, v| set_pi(s, 3, v),
-                range("pi3", ranges::PI3, 9, false)?,
+                SweepSpec::range("pi3", ranges::PI3, 9, false)?,
                 "Π3 = m_v/M0 (dimensionless)",
                 false,
             )?,
@@ -223,7 +212,7 @@ pub fn study(
             "Peaks against Π4 (oscillator frequency); exact solid, MSE dashed",
             peaks(
                 &|s, v| set_pi(s, 4, v),
-                range("pi4", ranges::PI4, 9, false)?,
+                SweepSpec::range("pi4", ranges::PI4, 9, false)?,
                 "Π4 = ω_v T0 (dimensionless)",
                 false,
             )?,
@@ -232,7 +221,7 @@ pub fn study(
             "Peaks against Π7 (equilibrium modulus, Π8 = 0.35 Π7); exact solid, MSE dashed",
             peaks(
                 &set_foundation,
-                range("pi7", ranges::PI7, 9, false)?,
+                SweepSpec::range("pi7", ranges::PI7, 9, false)?,
                 "Π7 = K0 L0 T0²/M0 (dimensionless)",
                 false,
             )?,
@@ -241,7 +230,7 @@ pub fn study(
             "Peaks against Π9 (relaxation time); exact solid, MSE dashed",
             peaks(
                 &|s, v| set_pi(s, 9, v),
-                range("pi9", ranges::PI9, 13, true)?,
+                SweepSpec::range("pi9", ranges::PI9, 13, true)?,
                 "Π9 = τ1/T0 (dimensionless)",
                 true,
             )?,

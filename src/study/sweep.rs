@@ -37,6 +37,23 @@ pub struct SweepSpec {
 }
 
 impl SweepSpec {
+    /// The values of `param` from `from` to `to` (a convenience for fixed ranges).
+    pub fn range(
+        param: &str,
+        (from, to): (f64, f64),
+        points: usize,
+        log: bool,
+    ) -> Result<Vec<f64>> {
+        SweepSpec {
+            param: param.into(),
+            from,
+            to,
+            points,
+            log,
+        }
+        .values()
+    }
+
     /// The swept values, refusing an empty, non-finite or non-positive-log range.
     pub fn values(&self) -> Result<Vec<f64>> {
         for (name, v) in [("--from", self.from), ("--to", self.to)] {

@@ -197,16 +197,7 @@ impl SweepParam {
 
     /// The paper's range for it.
     pub fn values(self) -> Result<Vec<f64>> {
-        let spec = |param: &str, (from, to): (f64, f64), points: usize, log: bool| {
-            SweepSpec {
-                param: param.into(),
-                from,
-                to,
-                points,
-                log,
-            }
-            .values()
-        };
+        let spec = SweepSpec::range;
         match self {
             SweepParam::Modes => {
                 let (lo, hi) = ranges::MODES;
@@ -308,16 +299,7 @@ pub fn frequencies(scenario: &Scenario) -> Result<FrequenciesData> {
         label: boundary.short(),
         scenario: scenario.clone(),
     }];
-    let spec = |param: &str, (from, to): (f64, f64), points: usize, log: bool| {
-        SweepSpec {
-            param: param.into(),
-            from,
-            to,
-            points,
-            log,
-        }
-        .values()
-    };
+    let spec = SweepSpec::range;
     let (values, at) = with_current(spec("pi1", ranges::PI1, 41, false)?, pi.pi1);
     let [omega, mse_omega, _] = modal_panels(&variants, "pi1", "Π1", &values, false, SHOWN_MODES)?;
     let pi9_sweeps = if scenario.foundation.maxwell.is_empty() {
