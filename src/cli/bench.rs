@@ -139,7 +139,11 @@ pub fn bench(args: &BenchArgs) -> Result<String> {
         let mut s = base.clone();
         s.analysis.max_step = Some(s.travel_time() / target as f64);
         let (ms, steps) = solver_ms(&s, Scheme::Fast, Methods::Exact, r)?;
-        row(format!("{target} steps, exact, fast"), ms, Some(steps));
+        row(
+            format!("Δt cap T_tr/{target}, exact, fast"),
+            ms,
+            Some(steps),
+        );
     }
     let mut total = 0.0;
     for f in Figure::ALL {

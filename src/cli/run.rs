@@ -136,6 +136,15 @@ fn csv_report(report: &RunReport) -> String {
     out
 }
 
+/// A signed percentage to one decimal, without "-0.0".
+fn percent(p: f64) -> String {
+    if p.abs() < 0.05 {
+        "0.0 %".into()
+    } else {
+        format!("{p:+.1} %")
+    }
+}
+
 fn text_report(s: &Scenario, report: &RunReport) -> String {
     let any = report
         .exact
@@ -180,7 +189,7 @@ fn text_report(s: &Scenario, report: &RunReport) -> String {
                 report.exact.and_then(|r| f(&r)),
                 report.mse.and_then(|r| f(&r)),
             ) {
-                (Some(e), Some(m)) if e != 0.0 => format!("{:+.1} %", (m - e) / e * 100.0),
+                (Some(e), Some(m)) if e != 0.0 => percent((m - e) / e * 100.0),
                 _ => "—".into(),
             };
             vec![

@@ -51,6 +51,13 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
                 "`all` together with --svg-dir DIR (it writes DIR/fig4.svg … DIR/fig10.svg)",
             )
         })?;
+        std::fs::create_dir_all(dir).map_err(|e| {
+            Error::invalid(
+                "--svg-dir",
+                dir.display(),
+                format!("a directory that can be created ({e})"),
+            )
+        })?;
         let mut out = String::new();
         for f in Figure::ALL {
             let s = compute(f, args)?;
@@ -61,6 +68,13 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
         return Ok(out);
     }
     let figure = Figure::parse(&args.figure)?;
+    if let Some(dir) = &args.svg_dir {
+        return Err(Error::invalid(
+            "--svg-dir",
+            dir.display(),
+            "only with `study all` (for one figure use --svg FILE)",
+        ));
+    }
     let s = compute(figure, args)?;
     if let Some(path) = &args.svg {
         write_svg(path, &s)?;

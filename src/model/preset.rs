@@ -61,8 +61,65 @@ pub fn parse_scenario(text: &str, source_name: &str) -> Result<Scenario> {
 }
 
 /// The TOML text of a scenario, in the preset schema.
+/// Each line `key = value` gets its unit as a comment, so a file written from
+/// `railvib show` keeps its units (section, key, comment).
+const UNITS: [(&str, &str, &str); 20] = [
+    ("beam", "density", "ρ_b, kg/m³"),
+    ("beam", "youngs_modulus", "E_b, Pa"),
+    ("beam", "area", "A_b, m²"),
+    ("beam", "second_moment", "J_b, m⁴"),
+    ("beam", "length", "L_b, m"),
+    ("beam", "damping_ratio", "ζ_b (Π2)"),
+    ("foundation", "equilibrium_modulus", "K0, N/m²"),
+    ("foundation.maxwell", "stiffness", "K_k, N/m²"),
+    ("foundation.maxwell", "relaxation_time", "τ_k, s"),
+    ("oscillator", "mass", "m_v, kg"),
+    ("oscillator", "frequency", "ω_v, rad/s (not Hz)"),
+    ("oscillator", "damping_ratio", "ζ_v (Π5)"),
+    ("trailing", "offset", "m behind x = 0 at t = 0"),
+    ("trailing", "mass", "kg"),
+    ("trailing", "frequency", "rad/s (not Hz)"),
+    ("transit", "speed", "m/s; travel time = length / speed"),
+    ("analysis", "modes", "beam modes retained"),
+    ("analysis", "gravity", "m/s²"),
+    (
+        "analysis",
+        "tail",
+        "s of free vibration after the last vehicle leaves",
+    ),
+    ("analysis", "max_step", "s, cap on the time step"),
+];
+
+/// The unit comment of a `--set` path (`oscillator.mass` → "m_v, kg"), if any.
+pub fn unit_of(path: &str) -> Option<&'static str> {
+    let (section, key) = path.rsplit_once('.')?;
+    let section = section.split('[').next().unwrap_or(section);
+    UNITS
+        .iter()
+        .find(|(s, k, _)| *s == section && *k == key)
+        .map(|(_, _, u)| *u)
+}
+
+/// The TOML text of a scenario, in the preset schema, with units as comments.
 pub fn to_toml(scenario: &Scenario) -> String {
-    toml::to_string(scenario).expect("a scenario always serialises to TOML")
+    let text = toml::to_string(scenario).expect("a scenario always serialises to TOML");
+    let mut section = String::new();
+    let mut out = String::with_capacity(text.len() * 2);
+    for line in text.lines() {
+        let trimmed = line.trim();
+        if let Some(name) = trimmed.strip_prefix('[') {
+            section = name.trim_matches(|c| c == '[' || c == ']').to_string();
+        }
+        let key = trimmed.split(" = ").next().unwrap_or("");
+        match UNITS.iter().find(|(s, k, _)| *s == section && *k == key) {
+            Some((_, _, unit)) => out.push_str(&format!("{line:<40} # {unit}\n")),
+            None => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    out
 }
 
 /// `line L, column C: message` plus a "did you mean" for unknown keys.

@@ -66,9 +66,16 @@ pub fn split_assignment(text: &str) -> Result<(&str, &str)> {
 
 /// Parse a number for `key`: finite, no NaN or infinity.
 pub fn parse_number(key: &str, value: &str) -> Result<f64> {
-    let v: f64 = value
-        .parse()
-        .map_err(|_| Error::invalid(key, format!("{value:?}"), "a number, e.g. 500 or 1.2e-3"))?;
+    let v: f64 = value.parse().map_err(|_| {
+        let unit = super::preset::unit_of(key)
+            .map(|u| format!(" in SI units ({u}), without a unit suffix"))
+            .unwrap_or_default();
+        Error::invalid(
+            key,
+            format!("{value:?}"),
+            format!("a number{unit}, e.g. 500 or 1.2e-3"),
+        )
+    })?;
     if v.is_finite() {
         Ok(v)
     } else {

@@ -43,6 +43,7 @@ pub fn draw(frame: &mut Frame, app: &App) {
             Tab::Response => response::draw(frame, body, app),
             Tab::Peaks => peaks::draw(frame, body, app),
         }
+        failure_panel(frame, body, app);
         status_bar(frame, footer, app);
         popup::draw(frame, area, app);
     }
@@ -88,6 +89,48 @@ fn tab_bar(frame: &mut Frame, area: Rect, app: &App) {
         }
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// The current tab's failed job, if any: its whole message, wrapped, over the
+/// lower part of the tab (the one-line status above it is cut at the width).
+fn failure_panel(frame: &mut Frame, body: Rect, app: &App) {
+    let failed = match app.tab {
+        Tab::Parameters => None,
+        Tab::Modes => failure(&app.modes.status),
+        Tab::Frequencies => failure(&app.frequencies.status),
+        Tab::Response => failure(&app.response.status),
+        Tab::Peaks => failure(&app.peaks.status),
+    };
+    let Some(message) = failed else { return };
+    let t = &app.theme;
+    let height = 7.min(body.height);
+    let area = Rect {
+        x: body.x + 2,
+        y: body.y + body.height.saturating_sub(height + 1),
+        width: body.width.saturating_sub(4),
+        height,
+    };
+    let text = vec![
+        Line::from(t.span(message, Tone::Error)),
+        Line::from(t.span(
+            "Fix the value on the Parameters tab (1); the charts behind show the last good result.",
+            Tone::Dim,
+        )),
+    ];
+    frame.render_widget(ratatui::widgets::Clear, area);
+    frame.render_widget(
+        Paragraph::new(text)
+            .wrap(Wrap { trim: true })
+            .block(t.block(" failed ")),
+        area,
+    );
+}
+
+fn failure(status: &LaneStatus) -> Option<&str> {
+    match status {
+        LaneStatus::Failed(msg) => Some(msg.as_str()),
+        _ => None,
+    }
 }
 
 fn status_bar(frame: &mut Frame, area: Rect, app: &App) {
@@ -145,7 +188,8 @@ pub fn lane_line<T>(
             ));
         }
     }
-    if stale {
+    let failed_over_data = matches!(lane.status, LaneStatus::Failed(_)) && lane.data.is_some();
+    if stale || failed_over_data {
         spans.push(theme.span("  [stale: for older parameters]", Tone::Stale));
     }
     Line::from(spans)
