@@ -67,7 +67,8 @@ pub struct TuiArgs {
     #[arg(long, default_value = "100x30", value_name = "WxH")]
     pub size: String,
     /// Space-separated keys for --headless: characters, <tab> <backtab> <enter> <esc>
-    /// <up> <down> <left> <right> <space> <ctrl-c>, and <wait>.
+    /// <up> <down> <left> <right> <space> <ctrl-c> <backspace> <delete> <home> <end>
+    /// <pageup> <pagedown>, and <wait> (until background work is done).
     #[arg(
         long,
         default_value = "",

@@ -5,6 +5,7 @@
 use ratatui::Frame;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::style::Style;
+use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Paragraph};
 
@@ -31,6 +32,9 @@ pub struct Curve {
     pub look: Look,
     /// Its colour.
     pub style: Style,
+    /// A character that tells it apart without colour (mode number), drawn
+    /// as its marker when colours are off or glyphs are ASCII.
+    pub glyph: Option<char>,
 }
 
 impl Curve {
@@ -40,7 +44,14 @@ impl Curve {
             points,
             look,
             style,
+            glyph: None,
         }
+    }
+
+    /// The same curve drawn with `glyph` when there is no colour to tell it apart.
+    pub fn with_glyph(mut self, glyph: char) -> Curve {
+        self.glyph = Some(glyph);
+        self
     }
 }
 
@@ -227,10 +238,11 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
     };
     let x_labels = if plot.bare_x { Vec::new() } else { x_labels };
 
-    let marker_of = |look: Look| match look {
-        Look::Solid => theme.line_marker(),
-        Look::Dotted => theme.dotted_marker(),
-        Look::Points => theme.point_marker(),
+    let marker_of = |c: &Curve| match (c.glyph, c.look) {
+        (Some(g), _) if !theme.colour || theme.ascii => Marker::Custom(g),
+        (_, Look::Solid) => theme.line_marker(),
+        (_, Look::Dotted) => theme.dotted_marker(),
+        (_, Look::Points) => theme.point_marker(),
     };
     let graph_of = |look: Look| match look {
         Look::Points => GraphType::Scatter,
@@ -241,7 +253,7 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
         datasets.push(
             Dataset::default()
                 .data(points)
-                .marker(marker_of(c.look))
+                .marker(marker_of(c))
                 .graph_type(graph_of(c.look))
                 .style(c.style),
         );
@@ -250,7 +262,7 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
         datasets.push(
             Dataset::default()
                 .data(points)
-                .marker(marker_of(c.look))
+                .marker(marker_of(c))
                 .graph_type(graph_of(c.look))
                 .style(c.style),
         );

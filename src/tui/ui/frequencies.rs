@@ -18,8 +18,9 @@ fn plot(t: &Theme, title: &str, sweep: &ModalSweep, x_log: bool, y_log: bool) ->
     p.x_log = x_log;
     p.y_log = y_log;
     for (i, c) in sweep.curves.iter().enumerate() {
+        let digit = char::from_digit((i as u32 + 1) % 10, 10).unwrap_or('*');
         p.curves
-            .push(Curve::new(c.clone(), Look::Solid, t.mode_style(i)));
+            .push(Curve::new(c.clone(), Look::Solid, t.mode_style(i)).with_glyph(digit));
     }
     p.curves.push(Curve::new(
         sweep.markers.clone(),
