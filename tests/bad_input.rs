@@ -824,7 +824,6 @@ fn a_binary_preset_file_is_bad_input() {
 /// (JSON null, CSV inf/NaN): either all numbers are finite or the input is
 /// refused by name with exit 2.
 #[test]
-#[ignore = "bug: modes --set beam.length=1e-300 prints \"omega\": null; modes --set analysis.gravity=1e-300 --format csv prints inf; run --set analysis.gravity=1e-300 prints \"pi4\": null (src/modal, src/model/pi.rs)"]
 fn extreme_values_never_give_non_finite_output() {
     let runs: [&[&str]; 4] = [
         &["modes", "--set", "beam.length=1e-300"],
