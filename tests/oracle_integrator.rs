@@ -13,7 +13,7 @@
 //! jumps. The RK4 solution is checked against itself at half the step (so the
 //! oracle is converged), then railvib's peaks — beam over 201 span points,
 //! under the vehicles, at midspan, and the masses' absolute acceleration
-//! g − 2ζωv̇ − ω²v — sampled at the same step points (`analysis.max_step`
+//! g − 2ζωv̇ − ω²v while on the span — sampled at the same step points (`analysis.max_step`
 //! = 1e-4 s), must agree to 1e-4 relative, for both schemes; so must the
 //! midspan and lead-acceleration histories, relative to their peaks.
 //!
@@ -302,8 +302,11 @@ impl Problem {
                     p.contact_displacement_peak = p.contact_displacement_peak.max(under.abs());
                 }
                 let acc = self.g - 2.0 * v.zeta * v.w * y[2 * k + 1] - v.w * v.w * y[2 * k];
-                let a = p.oscillator_acceleration_peak.as_mut().unwrap();
-                *a = a.max(acc.abs());
+                // The contract's acceleration peak is taken while the mass is on the span.
+                if on[k] {
+                    let a = p.oscillator_acceleration_peak.as_mut().unwrap();
+                    *a = a.max(acc.abs());
+                }
                 if k == 0 {
                     lead_acceleration.push(acc);
                 }

@@ -26,7 +26,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::lu::solve_in_place;
-use super::model::DynamicModel;
+use super::model::{DynamicModel, modal_scale};
 use super::phi::PhiWorkspace;
 use super::response::VehicleSample;
 use super::stepper::Stepper;
@@ -170,7 +170,7 @@ impl<'a> FastStepper<'a> {
     /// Fill `phi`/`dphi` for the three nodes of the step from t to t + h.
     fn node_shapes(&mut self, t: f64, h: f64, contact: &[bool]) {
         let (m, speed) = (self.m, self.model.speed);
-        if self.shape_end_time != t {
+        if !super::stepper::same_time(self.shape_end_time, t) {
             self.eval_end_shapes(t);
         }
         for (k, &on) in contact.iter().enumerate() {
@@ -225,7 +225,7 @@ impl<'a> FastStepper<'a> {
         let mut scale = vec![1.0; b];
         for (i, md) in model.modes.iter().enumerate() {
             // Scaled block (q̃ = ωq, q̇, λ̃ = ωλ) so the norm is ~ωh, not ω²h.
-            let w = if md.omega > 0.0 { md.omega } else { 1.0 };
+            let w = modal_scale(md.omega, model);
             scale.fill(w);
             scale[1] = 1.0;
             block.fill(0.0);
@@ -449,7 +449,7 @@ impl Stepper for FastStepper<'_> {
     }
 
     fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]) {
-        if self.shape_end_time != t {
+        if !super::stepper::same_time(self.shape_end_time, t) {
             self.eval_end_shapes(t);
         }
         let (m, b, speed) = (self.m, self.b, self.model.speed);

@@ -193,3 +193,12 @@ impl DynamicModel {
         self.modes.iter().map(|m| m.omega).fold(0.0, f64::max)
     }
 }
+
+/// The similarity scale of a mode's displacement and internal variables in
+/// the schemes' scaled coordinates: ω_i, but at least sqrt(Σ κ_b) so a rigid
+/// mode on a purely viscoelastic bed (ω_i = 0) does not blow up κ_b/ω_i.
+pub fn modal_scale(omega: f64, model: &DynamicModel) -> f64 {
+    let floor = model.branches.iter().map(|b| b.kappa).sum::<f64>().sqrt();
+    let w = omega.max(floor);
+    if w > 0.0 { w } else { 1.0 }
+}

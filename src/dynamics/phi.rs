@@ -7,7 +7,8 @@
 //! φ recurrence φ_k(2Y) = 2^{−k}[e^Y φ_k(Y) + Σ_{j=1..k} φ_j(Y)/(k−j)!]) with a
 //! Taylor polynomial for φ_K evaluated by Paterson–Stockmeyer. The degree and
 //! the number of squarings are chosen to minimise matrix products while the
-//! Taylor remainder bound ‖Y‖^{p+1}/(p+1+K)! stays below 1e-18.
+//! Taylor remainder bound ‖Y‖^{p+1}/(p+1+K)! stays below half a unit
+//! roundoff (2⁻⁵⁴) of φ_K's leading term 1/K!.
 
 use nalgebra::DMatrix;
 

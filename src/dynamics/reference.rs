@@ -16,7 +16,7 @@
 use nalgebra::{DMatrix, DVector};
 
 use super::lu::solve_in_place;
-use super::model::DynamicModel;
+use super::model::{DynamicModel, modal_scale};
 use super::phi::PhiWorkspace;
 use super::response::VehicleSample;
 use super::stepper::Stepper;
@@ -42,7 +42,7 @@ pub struct ReferenceStepper<'a> {
     d_end: DMatrix<f64>,
     /// D(t_{n+1}) of the last step and the (time, window) it is for.
     d_end_saved: DMatrix<f64>,
-    end_at: Option<(u64, u64)>,
+    end_at: Option<(f64, u64)>,
     f_start: DVector<f64>,
     f_end: DVector<f64>,
     f_scratch: DVector<f64>,
@@ -80,7 +80,7 @@ impl<'a> ReferenceStepper<'a> {
             }
         }
         for (i, md) in model.modes.iter().enumerate() {
-            let w = if md.omega > 0.0 { md.omega } else { 1.0 };
+            let w = modal_scale(md.omega, model);
             scale[mode_base + 2 * i] = w;
             for b in 0..nb {
                 scale[lambda_base + i * nb + b] = w;
@@ -255,7 +255,9 @@ impl Stepper for ReferenceStepper<'_> {
     fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
         let (l, m, sh) = (&self.layout, self.model, &mut self.shapes);
         // D(t_n) is the last step's D(t_{n+1}) unless the window changed in between.
-        if self.end_at == Some((t.to_bits(), contact_key(contact))) {
+        if self.end_at.is_some_and(|(at, key)| {
+            super::stepper::same_time(at, t) && key == contact_key(contact)
+        }) {
             std::mem::swap(&mut self.d_start, &mut self.d_end_saved);
             std::mem::swap(&mut self.f_start, &mut self.f_end);
         } else {
@@ -290,7 +292,7 @@ impl Stepper for ReferenceStepper<'_> {
         self.rhs.gemv(h, phi2, &self.f_end, 1.0);
         // (I − Γ1 [D(t_{n+1}) − D_n]) z_{n+1} = rhs. D(t_{n+1}) is kept for the next step.
         self.d_end_saved.copy_from(&self.d_end);
-        self.end_at = Some(((t + h).to_bits(), contact_key(contact)));
+        self.end_at = Some((t + h, contact_key(contact)));
         self.d_end -= &self.d_mid;
         sparse_product(&mut self.system, -h, phi2, &self.d_end);
         for i in 0..self.n {

@@ -45,7 +45,9 @@ pub struct Peaks {
     pub contact_displacement_peak: f64,
     /// max |u(L/2, t)|, m.
     pub midspan_displacement_peak: f64,
-    /// max |absolute acceleration| of the vehicles' masses, m/s² (null with only moving forces).
+    /// max |absolute acceleration| of the vehicles' masses while on the span,
+    /// m/s² (null with only moving forces). Like the contact displacement it
+    /// leaves out a mass's free vibration on rigid ground after it has left.
     pub oscillator_acceleration_peak: Option<f64>,
 }
 
@@ -212,8 +214,10 @@ impl Recorder {
                         ),
                     ));
                 }
-                let peak = p.oscillator_acceleration_peak.get_or_insert(0.0);
-                *peak = peak.max(a.abs());
+                if v.in_contact {
+                    let peak = p.oscillator_acceleration_peak.get_or_insert(0.0);
+                    *peak = peak.max(a.abs());
+                }
             }
         }
         Ok(midspan)

@@ -98,7 +98,7 @@ pub fn plan_grid(scenario: &Scenario, max_steps: usize) -> Result<TimeGrid> {
     let refuse = |needed: String| Error::Budget {
         what: "time steps".into(),
         needed: format!(
-            "{needed} (window {:.4} s, step {dt:.3e} s)",
+            "{needed} (window {:.4e} s, step {dt:.3e} s)",
             scenario.duration()
         ),
         limit: max_steps.to_string(),
@@ -232,11 +232,7 @@ pub fn simulate(
                 });
             }
             done += 1;
-            let t_end = if n + 1 == seg.steps {
-                seg.start + seg.steps as f64 * seg.step
-            } else {
-                t + seg.step
-            };
+            let t_end = seg.start + (n + 1) as f64 * seg.step;
             if stepper.sample_midpoint(t + 0.5 * seg.step, &contact, &mut q, &mut samples) {
                 recorder.record_peaks(done, t + 0.5 * seg.step, &q, &samples)?;
             }
@@ -273,7 +269,7 @@ pub struct RunSummary {
     pub contact_displacement_peak: f64,
     /// max |u(L/2, t)|, m.
     pub midspan_displacement_peak: f64,
-    /// max |absolute acceleration of the mass|, m/s² (null for moving forces only).
+    /// max |absolute acceleration of the mass| while on the span, m/s² (null for moving forces only).
     pub oscillator_acceleration_peak: Option<f64>,
     /// Beam peak ÷ L0.
     pub beam_displacement_peak_dimensionless: f64,

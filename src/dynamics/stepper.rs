@@ -30,3 +30,9 @@ pub trait Stepper {
         false
     }
 }
+
+/// Two step-boundary times that are the same instant up to rounding
+/// (t + h and start + (n+1)·h differ in the last bits).
+pub fn same_time(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-12 * (1.0 + b.abs())
+}

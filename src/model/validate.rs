@@ -195,12 +195,26 @@ impl Scenario {
         }
         for p in self.vehicles() {
             let k = p.vehicle.stiffness();
-            if !(k.is_finite() && p.vehicle.damping().is_finite()) {
+            let weight = p.vehicle.mass * self.analysis.gravity;
+            if !(weight.is_finite() && weight > 0.0) {
                 return Err(Error::invalid(
-                    "oscillator.frequency",
-                    p.vehicle.frequency,
-                    format!("{out_of_range}: k_v = {k:e} N/m"),
+                    "oscillator.mass",
+                    p.vehicle.mass,
+                    format!("{out_of_range}: the weight m_v g = {weight:e} N"),
                 ));
+            }
+            if p.vehicle.kind == VehicleKind::Oscillator {
+                let sag = self.analysis.gravity / (p.vehicle.frequency * p.vehicle.frequency);
+                if !(k.is_finite() && k > 0.0 && p.vehicle.damping().is_finite() && sag.is_finite())
+                {
+                    return Err(Error::invalid(
+                        "oscillator.frequency",
+                        p.vehicle.frequency,
+                        format!(
+                            "{out_of_range}: k_v = {k:e} N/m, static spring compression g/ω_v² = {sag:e} m"
+                        ),
+                    ));
+                }
             }
         }
         let rho_a = self.beam.mass_per_length();
