@@ -61,9 +61,9 @@ fn tui(args: &TuiArgs) -> anyhow::Result<Option<String>> {
     }
     if !std::io::stdout().is_terminal() {
         return Err(Error::invalid(
-            "railvib tui",
-            "(stdout is not a terminal)",
-            "a terminal; for scripts use a subcommand (run, modes, …) or `tui --headless`",
+            "terminal",
+            "stdout is not a terminal",
+            "run railvib in a terminal for the TUI; in scripts use a subcommand (run, modes, …) or `tui --headless`",
         )
         .into());
     }

@@ -128,13 +128,13 @@ fn unknown_key(key: &str) -> Error {
     let keys = settable_keys();
     let refs: Vec<&str> = keys.iter().map(String::as_str).collect();
     let hint = did_you_mean(key, &refs)
-        .map(|s| format!("did you mean {s}? "))
+        .map(|s| format!(" (did you mean {s}?)"))
         .unwrap_or_default();
     Error::invalid(
         "--set",
         key,
         format!(
-            "{hint}a known key: a preset path such as oscillator.mass or a group pi1 … pi9 (`railvib show --format toml` lists the paths)"
+            "a known key{hint}: a preset path such as oscillator.mass or a group pi1 … pi9 (`railvib show --format toml` lists the paths)"
         ),
     )
 }
