@@ -131,6 +131,29 @@ fn padded_log((lo, hi): (f64, f64)) -> (f64, f64) {
     (lo - 0.05 * width, hi + 0.05 * width)
 }
 
+/// Widen (lo, hi) so that `count` evenly spaced labels fall on round
+/// numbers (steps of 1, 2 or 5 × 10^k), zero among them when the range
+/// crosses it.
+fn nice_range((lo, hi): (f64, f64), count: usize) -> (f64, f64) {
+    let intervals = count.max(2) as f64 - 1.0;
+    if !(lo.is_finite() && hi.is_finite()) || hi <= lo {
+        return (lo, hi);
+    }
+    let raw = (hi - lo) / intervals;
+    let mut magnitude = 10f64.powf(raw.log10().floor());
+    for _ in 0..4 {
+        for m in [1.0, 2.0, 2.5, 5.0] {
+            let step = m * magnitude;
+            let start = (lo / step).floor() * step;
+            if start + step * intervals >= hi * (1.0 - 1e-12) - 1e-300 {
+                return (start, start + step * intervals);
+            }
+        }
+        magnitude *= 10.0;
+    }
+    (lo, hi)
+}
+
 /// Evenly spaced labels from `lo` to `hi`.
 fn linear_labels(lo: f64, hi: f64, count: usize) -> Vec<String> {
     let count = count.max(2);
@@ -233,7 +256,7 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
             .collect();
         ((lo, hi), labels)
     } else {
-        let (lo, hi) = plot.y_range.unwrap_or_else(|| padded(ys));
+        let (lo, hi) = nice_range(plot.y_range.unwrap_or_else(|| padded(ys)), y_count);
         ((lo, hi), linear_labels(lo, hi, y_count))
     };
     let x_labels = if plot.bare_x { Vec::new() } else { x_labels };
@@ -284,6 +307,22 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
                 .style(dim),
         );
     frame.render_widget(chart, area);
+}
+
+#[cfg(test)]
+mod nice_tests {
+    use super::nice_range;
+
+    #[test]
+    fn labels_land_on_round_numbers() {
+        assert_eq!(nice_range((0.0559, 0.345), 3), (0.0, 0.4));
+        let (lo, hi) = nice_range((-0.0636, 0.0349), 3);
+        assert!(
+            (lo + 0.1).abs() < 1e-12 && (hi - 0.1).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        assert_eq!(nice_range((381.0, 7717.0), 3), (0.0, 10000.0));
+    }
 }
 
 #[cfg(test)]
