@@ -194,9 +194,25 @@ impl App {
     }
 
     fn write_preset(&mut self, name: &str, overwrite: bool) {
-        match presets::save(&self.scenario, name, overwrite) {
+        let mut saved = self.scenario.clone();
+        if self.modified() && saved.description == self.preset.original.description {
+            // The old description would describe the values before the edits.
+            let pi = crate::model::PiGroups::of(&saved);
+            saved.description = format!(
+                "Edited from {}: {}, Π1 = {:.3}, Π3 = {:.3}, Π4 = {:.3}, Π7 = {:.3e}, Π9 = {:.3e}, {} modes",
+                self.preset.name,
+                saved.beam.boundary.name(),
+                pi.pi1,
+                pi.pi3,
+                pi.pi4,
+                pi.pi7,
+                pi.pi9,
+                saved.analysis.modes
+            );
+        }
+        match presets::save(&saved, name, overwrite) {
             Ok(path) => {
-                let mut s = self.scenario.clone();
+                let mut s = saved;
                 s.name = name.to_string();
                 self.set_scenario(s);
                 self.preset.source = path.display().to_string();
