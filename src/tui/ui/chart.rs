@@ -72,8 +72,11 @@ pub struct Plot {
     pub y_log: bool,
     /// No x-axis labels (small multiples whose x range the title gives).
     pub bare_x: bool,
-    /// Curves that do not widen the ranges (cursors spanning the plot).
+    /// Curves that do not widen the ranges.
     pub overlays: Vec<Curve>,
+    /// A vertical line at this x across the whole final y range (a time
+    /// cursor, the current parameter value).
+    pub marker_x: Option<(f64, Style)>,
 }
 
 impl Plot {
@@ -88,7 +91,24 @@ impl Plot {
             y_log: false,
             bare_x: false,
             overlays: Vec::new(),
+            marker_x: None,
         }
+    }
+
+    /// Exact (solid) over MSE (dotted), the paper's comparison, y range
+    /// from both.
+    pub fn exact_vs_mse(
+        title: &str,
+        exact: Vec<(f64, f64)>,
+        mse: Vec<(f64, f64)>,
+        theme: &Theme,
+    ) -> Plot {
+        let mut plot = Plot::new(format!(" {title} "));
+        plot.curves
+            .push(Curve::new(mse, Look::Dotted, theme.style(Tone::Mse)));
+        plot.curves
+            .push(Curve::new(exact, Look::Solid, theme.style(Tone::Exact)));
+        plot
     }
 }
 
@@ -271,17 +291,20 @@ pub fn render(frame: &mut Frame, area: Rect, plot: &Plot, theme: &Theme) {
         Look::Points => GraphType::Scatter,
         _ => GraphType::Line,
     };
+    let marker: Option<(Curve, Vec<(f64, f64)>)> = plot.marker_x.map(|(x, style)| {
+        let x = if plot.x_log { x.log10() } else { x };
+        let c = Curve::new(vec![(x, y_lo), (x, y_hi)], Look::Solid, style);
+        let points = c.points.clone();
+        (c, points)
+    });
     let mut datasets: Vec<Dataset<'_>> = Vec::new();
-    for (c, points) in plot.overlays.iter().zip(&overlays) {
-        datasets.push(
-            Dataset::default()
-                .data(points)
-                .marker(marker_of(c))
-                .graph_type(graph_of(c.look))
-                .style(c.style),
-        );
-    }
-    for (c, points) in plot.curves.iter().zip(&data) {
+    let layers = plot
+        .overlays
+        .iter()
+        .zip(&overlays)
+        .chain(marker.iter().map(|(c, p)| (c, p)))
+        .chain(plot.curves.iter().zip(&data));
+    for (c, points) in layers {
         datasets.push(
             Dataset::default()
                 .data(points)

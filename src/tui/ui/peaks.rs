@@ -15,7 +15,7 @@ use super::super::app::App;
 use super::super::format;
 use super::super::jobs::{Lane, PeaksData, SweepParam};
 use super::super::theme::{Theme, Tone};
-use super::chart::{self, Curve, Look, Plot, padded, span_of};
+use super::chart::{self, Plot};
 
 /// Draw the tab.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App) {
@@ -96,30 +96,11 @@ fn draw_chart(
             .filter_map(|p| pick(p)[k].map(|y| (p.value, y)))
             .collect()
     };
-    let (exact, mse) = (series(0), series(1));
-    let mut plot = Plot::new(format!(" {title} "));
+    let mut plot = Plot::exact_vs_mse(title, series(0), series(1), t);
     plot.x_log = d.param.log();
-    if let Some(ys) = span_of(
-        exact
-            .iter()
-            .chain(&mse)
-            .map(|p| p.1)
-            .filter(|y| y.is_finite()),
-    ) {
-        let (lo, hi) = padded(ys);
-        plot.y_range = Some((lo, hi));
-        if d.current.is_finite() {
-            plot.overlays.push(Curve::new(
-                vec![(d.current, lo), (d.current, hi)],
-                Look::Solid,
-                t.style(Tone::Marker).add_modifier(Modifier::DIM),
-            ));
-        }
+    if d.current.is_finite() {
+        plot.marker_x = Some((d.current, t.style(Tone::Marker).add_modifier(Modifier::DIM)));
     }
-    plot.curves
-        .push(Curve::new(mse, Look::Dotted, t.style(Tone::Mse)));
-    plot.curves
-        .push(Curve::new(exact, Look::Solid, t.style(Tone::Exact)));
     chart::render(frame, area, &plot, t);
 }
 

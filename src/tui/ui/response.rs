@@ -104,29 +104,9 @@ fn history(
     x_range: (f64, f64),
     cursor: Option<f64>,
 ) {
-    let mut plot = Plot::new(format!(" {title} "));
+    let mut plot = Plot::exact_vs_mse(title, exact, mse, t);
     plot.x_range = Some(x_range);
-    if let Some(ys) = span_of(
-        exact
-            .iter()
-            .chain(&mse)
-            .map(|p| p.1)
-            .filter(|y| y.is_finite()),
-    ) {
-        let (lo, hi) = padded(ys);
-        plot.y_range = Some((lo, hi));
-        if let Some(tc) = cursor {
-            plot.overlays.push(Curve::new(
-                vec![(tc, lo), (tc, hi)],
-                Look::Solid,
-                t.style(Tone::Dim),
-            ));
-        }
-    }
-    plot.curves
-        .push(Curve::new(mse, Look::Dotted, t.style(Tone::Mse)));
-    plot.curves
-        .push(Curve::new(exact, Look::Solid, t.style(Tone::Exact)));
+    plot.marker_x = cursor.map(|tc| (tc, t.style(Tone::Dim)));
     chart::render(frame, area, &plot, t);
 }
 
