@@ -113,12 +113,16 @@ impl Recorder {
     pub fn new(model: &DynamicModel, history_capacity: Option<usize>) -> Recorder {
         let m = model.basis.len();
         let l = model.length();
-        let span_table = DMatrix::from_fn(SPAN_POINTS, m, |j, i| {
-            model.basis.modes[i]
-                .shape
-                .eval(l * j as f64 / (SPAN_POINTS - 1) as f64)
-                .phi
-        });
+        let mut span_table = DMatrix::zeros(SPAN_POINTS, m);
+        let mut shapes = vec![crate::modal::ShapeValues::default(); m];
+        for j in 0..SPAN_POINTS {
+            model
+                .basis
+                .eval_into(l * j as f64 / (SPAN_POINTS - 1) as f64, &mut shapes);
+            for (i, sh) in shapes.iter().enumerate() {
+                span_table[(j, i)] = sh.phi;
+            }
+        }
         let midspan = model
             .basis
             .modes
