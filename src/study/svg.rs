@@ -76,6 +76,46 @@ fn plain_label(v: &f64) -> String {
     }
 }
 
+/// Where the legend hides the fewest curve points: upper, middle or lower,
+/// at the right or the left of the plot (it covers about 45 % of the width
+/// and half the height).
+fn legend_corner(
+    panel: &Panel,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    tx: &dyn Fn(f64) -> f64,
+) -> SeriesLabelPosition {
+    use SeriesLabelPosition as P;
+    // (position, right side, vertical band as fractions of the height from the bottom)
+    let places = [
+        (P::UpperRight, true, (0.5, 1.0)),
+        (P::MiddleRight, true, (0.25, 0.75)),
+        (P::LowerRight, true, (0.0, 0.5)),
+        (P::UpperLeft, false, (0.5, 1.0)),
+        (P::MiddleLeft, false, (0.25, 0.75)),
+        (P::LowerLeft, false, (0.0, 0.5)),
+    ];
+    let wx = 0.45 * (x1 - x0);
+    let count = |right: bool, (lo, hi): (f64, f64)| {
+        panel
+            .series
+            .iter()
+            .flat_map(|s| s.x.iter().zip(&s.y))
+            .filter(|(x, y)| x.is_finite() && y.is_finite() && (!panel.x_log || **x > 0.0))
+            .filter(|(x, y)| {
+                let xv = tx(**x);
+                let in_x = if right { xv >= x1 - wx } else { xv <= x0 + wx };
+                let f = (**y - y0) / (y1 - y0);
+                in_x && f >= lo && f <= hi
+            })
+            .count()
+    };
+    places
+        .into_iter()
+        .min_by_key(|&(_, right, band)| count(right, band))
+        .map_or(P::UpperRight, |(p, _, _)| p)
+}
+
 fn draw_panel(
     panel: &Panel,
     area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
@@ -154,7 +194,7 @@ fn draw_panel(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK.mix(0.4))
         .label_font(("sans-serif", 10))
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(panel, (a, b), (c, d), &tx))
         .draw()
         .map_err(draw_error)?;
     Ok(())
