@@ -52,6 +52,7 @@ fn run(s: &Scenario, scheme: Scheme, max_step: Option<f64>) -> Run {
         scheme,
         keep_history: false,
         max_steps: 10_000_000,
+        ..RunOptions::default()
     };
     let r = run_scenario(&s, Methods::Both, &options, Control::default())
         .unwrap_or_else(|e| panic!("{scheme:?} run: {e}"));

@@ -18,6 +18,7 @@ pub fn options(solve: &SolveArgs, keep_history: bool) -> RunOptions {
     RunOptions {
         scheme: solve.scheme.into(),
         keep_history,
+        history_stride: 1,
         max_steps: solve.max_steps,
     }
 }

@@ -47,6 +47,9 @@ pub struct RunOptions {
     pub scheme: Scheme,
     /// Keep time histories (memory grows with the run's length).
     pub keep_history: bool,
+    /// With histories: keep every this-many-th step point (1 = all); peaks
+    /// are still taken at every step.
+    pub history_stride: usize,
     /// Refuse runs needing more time steps than this.
     pub max_steps: usize,
 }
@@ -56,6 +59,7 @@ impl Default for RunOptions {
         RunOptions {
             scheme: Scheme::default(),
             keep_history: false,
+            history_stride: 1,
             max_steps: DEFAULT_MAX_STEPS,
         }
     }
@@ -197,7 +201,8 @@ pub fn simulate(
         Scheme::Reference => Box::new(ReferenceStepper::new(model)),
         Scheme::Fast => Box::new(FastStepper::new(model)),
     };
-    let mut recorder = Recorder::new(model, options.keep_history.then_some(steps + 1));
+    let stride = options.history_stride.max(1);
+    let mut recorder = Recorder::new(model, options.keep_history.then_some(steps / stride + 2));
     let nv = model.vehicles.len();
     let m = model.basis.len();
     let mut q = vec![0.0; m];
@@ -237,7 +242,11 @@ pub fn simulate(
                 recorder.record_peaks(done, t + 0.5 * seg.step, &q, &samples)?;
             }
             stepper.sample(t_end, &contact, &mut q, &mut samples);
-            recorder.record(done, t_end, &q, &samples)?;
+            if done.is_multiple_of(stride) || done == steps {
+                recorder.record(done, t_end, &q, &samples)?;
+            } else {
+                recorder.record_peaks(done, t_end, &q, &samples)?;
+            }
             if done.is_multiple_of(report_every) {
                 if control.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                     return Err(Error::Cancelled);
@@ -410,4 +419,37 @@ pub fn run_scenario(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::preset::load_preset;
+
+    #[test]
+    fn a_history_stride_thins_the_history_and_leaves_the_peaks() {
+        let s = load_preset("uic60-soft").unwrap();
+        let run = |stride| {
+            let opts = RunOptions {
+                keep_history: true,
+                history_stride: stride,
+                ..RunOptions::default()
+            };
+            run_scenario(&s, Methods::Exact, &opts, Control::default())
+                .unwrap()
+                .exact
+                .unwrap()
+        };
+        let (every, tenth) = (run(1), run(10));
+        assert_eq!(every.peaks, tenth.peaks);
+        let (h1, h10) = (every.history.unwrap(), tenth.history.unwrap());
+        assert_eq!(h1.len(), every.steps + 1);
+        // t = 0, every 10th step, and the last one.
+        assert_eq!(
+            h10.len(),
+            1 + every.steps / 10 + usize::from(!every.steps.is_multiple_of(10))
+        );
+        assert_eq!(h10.time[3], h1.time[30]);
+        assert_eq!(h10.time.last(), h1.time.last());
+    }
 }

@@ -352,20 +352,22 @@ pub fn decimate(time: &[f64], y: &[f64], max: usize) -> Points {
     out
 }
 
-/// Memory the two runs' histories may take; longer runs keep peaks only.
+/// Memory the two runs' histories may take; longer runs keep every k-th
+/// step point of their histories (peaks are still taken at every step).
 const HISTORY_BUDGET_BYTES: f64 = 512e6;
 
 /// Exact and MSE runs with histories, and the rail frames for scrubbing.
-/// A run whose histories would not fit [`HISTORY_BUDGET_BYTES`] keeps its
-/// peaks only (and says so).
+/// A run whose histories would not fit [`HISTORY_BUDGET_BYTES`] keeps every
+/// k-th step point of them.
 pub fn response(scenario: &Scenario, ctx: &JobContext) -> Result<ResponseData> {
     let steps = plan_grid(scenario, RunOptions::default().max_steps).map_or(0, |g| g.steps());
     // Per instant and method: m modal values and six scalar histories.
     let bytes = steps as f64 * (scenario.analysis.modes as f64 + 6.0) * 8.0 * 2.0;
-    let keep_history = bytes <= HISTORY_BUDGET_BYTES;
+    let stride = (bytes / HISTORY_BUDGET_BYTES).ceil().max(1.0) as usize;
     let progress = |f: f64| ctx.set_progress(0.95 * f);
     let options = RunOptions {
-        keep_history,
+        keep_history: true,
+        history_stride: stride,
         ..Default::default()
     };
     let run = run_scenario(
@@ -399,13 +401,13 @@ pub fn response(scenario: &Scenario, ctx: &JobContext) -> Result<ResponseData> {
         .and_then(|r| r.history.as_ref())
         .zip(run.mse.as_ref().and_then(|r| r.history.as_ref()));
     let Some((he, hm)) = histories else {
-        data.note = Some(format!(
-            "peaks only (histories would need {:.1} GB)",
-            bytes / 1e9
-        ));
-        ctx.set_progress(1.0);
-        return Ok(data);
+        return Err(missing());
     };
+    if stride > 1 {
+        data.note = Some(format!(
+            "histories every {stride} steps (peaks at every step)"
+        ));
+    }
 
     let basis = ModalBasis::of(scenario);
     let length = scenario.beam.length;
