@@ -177,9 +177,12 @@ impl<'a> FastStepper<'a> {
             let at = |l: usize| (k * 3 + l) * m..(k * 3 + l + 1) * m;
             let end = &self.shape_end[k * m..(k + 1) * m];
             Self::mask_into(&mut self.phi[at(0)], &mut self.dphi[at(0)], end, on, speed);
-            self.model
-                .basis
-                .eval_into(self.model.position(k, t + 0.5 * h), &mut self.scratch);
+            // Off the span the node is masked to zero: no shapes to evaluate.
+            if on {
+                self.model
+                    .basis
+                    .eval_into(self.model.position(k, t + 0.5 * h), &mut self.scratch);
+            }
             Self::mask_into(
                 &mut self.phi[at(1)],
                 &mut self.dphi[at(1)],

@@ -25,10 +25,8 @@ pub struct Segment {
 /// The whole window as segments of equal steps.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeGrid {
-    /// The segments, in time order.
+    /// The segments, in time order (each step at most the rule's).
     pub segments: Vec<Segment>,
-    /// The step the rule allows, s (each segment's step is at most this).
-    pub rule_step: f64,
 }
 
 /// The paper's step rule for a scenario (exact frequencies, all branches and
@@ -81,10 +79,7 @@ impl TimeGrid {
                 }
             })
             .collect();
-        TimeGrid {
-            segments,
-            rule_step: dt,
-        }
+        TimeGrid { segments }
     }
 
     /// Steps the grid would take for `[0, duration]` and step `dt`, without building it

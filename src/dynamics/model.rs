@@ -182,16 +182,6 @@ impl DynamicModel {
         let x = self.position(vehicle, t);
         (0.0..=self.length()).contains(&x)
     }
-
-    /// Number of oscillator vehicles (each carries two states).
-    pub fn oscillator_count(&self) -> usize {
-        self.vehicles.iter().filter(|v| v.is_oscillator()).count()
-    }
-
-    /// Largest modal frequency of this method, rad/s.
-    pub fn highest_frequency(&self) -> f64 {
-        self.modes.iter().map(|m| m.omega).fold(0.0, f64::max)
-    }
 }
 
 /// The similarity scale of a mode's displacement and internal variables in

@@ -65,6 +65,13 @@ mod tests {
     }
 
     #[test]
+    fn loss_factor_at_the_relaxation_frequency() {
+        // At τω = 1: Re K = K0 + K1/2, Im K = K1/2, η = K1 / (2 K0 + K1).
+        let f = sls();
+        assert!((f.loss_factor(100.0) - 0.7 / (4.0 + 0.7)).abs() < 1e-15);
+    }
+
+    #[test]
     fn loss_peaks_at_inverse_relaxation_time_with_half_the_branch_stiffness() {
         // Im K1 τω/(1+τ²ω²) is largest at τω = 1, where it equals K1/2.
         let f = sls();

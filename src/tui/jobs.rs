@@ -544,10 +544,8 @@ mod tests {
         s
     }
 
-    #[test]
-    fn cancel_stops_a_running_response_with_nothing_kept() {
-        let s = long_scenario();
-        let (result, took) = cancel_when_running(move |ctx| response(&s, ctx));
+    /// The job ended as cancelled, within 5 s of the cancel.
+    fn assert_cancelled_soon<T: std::fmt::Debug>((result, took): (Result<T>, Duration)) {
         assert!(
             matches!(result, Err(Error::Cancelled)),
             "{:?}",
@@ -557,16 +555,18 @@ mod tests {
     }
 
     #[test]
+    fn cancel_stops_a_running_response_with_nothing_kept() {
+        let s = long_scenario();
+        assert_cancelled_soon(cancel_when_running(move |ctx| response(&s, ctx)));
+    }
+
+    #[test]
     fn cancel_stops_a_running_peak_sweep() {
         let mut s = load_preset("uic60-soft").unwrap();
         s.analysis.tail = 20.0;
-        let (result, took) = cancel_when_running(move |ctx| peaks(&s, SweepParam::Modes, ctx));
-        assert!(
-            matches!(result, Err(Error::Cancelled)),
-            "{:?}",
-            result.err()
-        );
-        assert!(took < Duration::from_secs(5), "stopped after {took:?}");
+        assert_cancelled_soon(cancel_when_running(move |ctx| {
+            peaks(&s, SweepParam::Modes, ctx)
+        }));
     }
 
     #[test]
