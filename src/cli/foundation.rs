@@ -11,7 +11,7 @@ use super::args::{FitArgs, FitFormat, FoundationAction, FoundationArgs, Material
 use crate::error::{Error, Result};
 use crate::model::fit::{Fit, GRID_REACH, fit_law, refine};
 use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
-use crate::model::pad::{MATERIALS, PadMaterial};
+use crate::model::pad::{PadMaterial, materials};
 use crate::report;
 
 /// Dispatch the `foundation` subcommands.
@@ -134,7 +134,8 @@ fn toml_section(fit: &Fit, data: &[DataPoint], name: &str, args: &FitArgs) -> St
 }
 
 fn material(args: &MaterialArgs) -> Result<String> {
-    let names = MATERIALS.map(|m| m.name).join(", ");
+    let names: Vec<&str> = materials().iter().map(|m| m.name.as_str()).collect();
+    let names = names.join(", ");
     let m: &PadMaterial = PadMaterial::named(&args.material)
         .ok_or_else(|| Error::invalid("material", &args.material, format!("one of {names}")))?;
     if !(args.from.is_finite() && args.from > 0.0) {

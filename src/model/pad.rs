@@ -6,19 +6,25 @@
 //! docs/THEORY.md §2.3).
 
 use std::f64::consts::PI;
+use std::sync::LazyLock;
 
 use nalgebra::Complex;
+use serde::Deserialize;
 
 use super::measured::DataPoint;
 
 /// A pad material: G*(ω) = μ0 + Σ μ_i jωτ_i/(1 + jωτ_i) and
-/// K*(ω) = k0 + Σ k_i jωτ_i/(1 + jωτ_i), in MPa.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// K*(ω) = k0 + Σ k_i jωτ_i/(1 + jωτ_i), in MPa (a `[[material]]` of
+/// `data/pads.toml`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PadMaterial {
     /// Short name ("eva", "pu").
-    pub name: &'static str,
+    pub name: String,
+    /// The shipped preset whose foundation was fitted to it.
+    pub preset: String,
     /// What it is and where its numbers come from.
-    pub source: &'static str,
+    pub source: String,
     /// μ0, MPa.
     pub shear_equilibrium: f64,
     /// μ_i, MPa.
@@ -31,35 +37,30 @@ pub struct PadMaterial {
     pub relaxation_times: [f64; 4],
 }
 
-/// The Toolbox's EVA rail pad.
-pub const EVA: PadMaterial = PadMaterial {
-    name: "eva",
-    source: "EVA rail pad, generalised-Maxwell shear and bulk moduli of the Rail Track Modelling Toolbox (HEIG-VD)",
-    shear_equilibrium: 15.836,
-    shear: [4.582, 3.774, 5.054, 10.478],
-    bulk_equilibrium: 489.58,
-    bulk: [141.67, 116.67, 156.25, 323.96],
-    relaxation_times: [5.42e5, 777.0, 5.92, 0.0636],
-};
+/// The materials file as shipped.
+const MATERIALS_TOML: &str = include_str!("../../data/pads.toml");
 
-/// The Toolbox's hard polyurethane rail pad.
-pub const PU: PadMaterial = PadMaterial {
-    name: "pu",
-    source: "hard polyurethane rail pad, generalised-Maxwell shear and bulk moduli of the Rail Track Modelling Toolbox (HEIG-VD)",
-    shear_equilibrium: 17.016,
-    shear: [2.449, 4.627, 7.279, 9.549],
-    bulk_equilibrium: 36.866,
-    bulk: [5.308, 10.024, 15.771, 20.690],
-    relaxation_times: [0.159, 5.53e-5, 7.65e-7, 1.33e-8],
-};
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MaterialsFile {
+    material: Vec<PadMaterial>,
+}
 
-/// The materials railvib ships.
-pub const MATERIALS: [&PadMaterial; 2] = [&EVA, &PU];
+/// The materials railvib ships, read once from `data/pads.toml` (embedded
+/// in the binary; a unit test reads it, so a release cannot ship it broken).
+pub fn materials() -> &'static [PadMaterial] {
+    static MATERIALS: LazyLock<Vec<PadMaterial>> = LazyLock::new(|| {
+        toml::from_str::<MaterialsFile>(MATERIALS_TOML)
+            .expect("data/pads.toml is read by a unit test")
+            .material
+    });
+    &MATERIALS
+}
 
 impl PadMaterial {
     /// By short name.
     pub fn named(name: &str) -> Option<&'static PadMaterial> {
-        MATERIALS.into_iter().find(|m| m.name == name)
+        materials().iter().find(|m| m.name == name)
     }
 
     fn prony(&self, equilibrium: f64, moduli: &[f64; 4], omega: f64) -> Complex<f64> {
@@ -101,13 +102,32 @@ impl PadMaterial {
     }
 }
 
-/// The shipped presets made from these materials: (preset, material, pad).
-/// Their fit data are the material sampled as its data file was
-/// (60 log-spaced points, 1 … 2000 Hz) and put through the pad.
-pub const PRESETS: [(&str, &PadMaterial); 2] = [("uic60-eva-pad", &EVA), ("uic60-pu-pad", &PU)];
-
-/// The data a shipped pad preset was fitted to, as foundation data.
+/// The data a shipped pad preset was fitted to, as foundation data: its
+/// material sampled as its data file was (60 log-spaced points, 1 … 2000
+/// Hz) and put through the common pad.
 pub fn preset_fit_data(preset: &str) -> Option<Vec<DataPoint>> {
-    let (_, m) = PRESETS.iter().find(|(name, _)| *name == preset)?;
+    let m = materials().iter().find(|m| m.preset == preset)?;
     Some(super::measured::PadGeometry::COMMON.apply(&m.sample(1.0, 2000.0, 60)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The embedded file parses, names each material once, and each names
+    /// a preset that ships and reads its fit data.
+    #[test]
+    fn the_shipped_materials_file_reads_and_names_shipped_presets() {
+        let names: Vec<&str> = materials().iter().map(|m| m.name.as_str()).collect();
+        assert_eq!(names, ["eva", "pu"]);
+        for m in materials() {
+            assert!(
+                crate::model::preset::load_preset(&m.preset).is_ok(),
+                "{}",
+                m.preset
+            );
+            assert_eq!(preset_fit_data(&m.preset).map(|d| d.len()), Some(60));
+            assert!(m.relaxation_times.iter().all(|&t| t > 0.0));
+        }
+    }
 }
