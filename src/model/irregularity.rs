@@ -14,6 +14,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::named::named_options;
+
 use super::psd::{Spectrum, draw};
 use crate::error::{Error, Result};
 
@@ -32,30 +34,7 @@ pub enum IrregularityKind {
     Psd,
 }
 
-impl IrregularityKind {
-    /// Every kind, in the order shown to users.
-    pub const ALL: [IrregularityKind; 4] = [
-        IrregularityKind::None,
-        IrregularityKind::Sine,
-        IrregularityKind::Profile,
-        IrregularityKind::Psd,
-    ];
-
-    /// The name used in presets.
-    pub fn name(self) -> &'static str {
-        match self {
-            IrregularityKind::None => "none",
-            IrregularityKind::Sine => "sine",
-            IrregularityKind::Profile => "profile",
-            IrregularityKind::Psd => "psd",
-        }
-    }
-
-    /// Parse a preset name.
-    pub fn parse(text: &str) -> Option<IrregularityKind> {
-        IrregularityKind::ALL.into_iter().find(|k| k.name() == text)
-    }
-}
+named_options!(IrregularityKind { None => "none", Sine => "sine", Profile => "profile", Psd => "psd" });
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0

@@ -14,6 +14,7 @@ pub mod irregularity;
 pub mod key;
 pub mod limits;
 pub mod measured;
+mod named;
 mod nnls;
 pub mod pad;
 #[rustfmt::skip::macros(pi)]

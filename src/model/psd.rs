@@ -16,6 +16,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::named::named_options;
+
 use super::irregularity::Irregularity;
 
 /// Harmonics summed.
@@ -32,23 +34,9 @@ pub enum Spectrum {
     GermanHigh,
 }
 
+named_options!(Spectrum { GermanLow => "german-low", GermanHigh => "german-high" });
+
 impl Spectrum {
-    /// Every spectrum, in the order shown to users.
-    pub const ALL: [Spectrum; 2] = [Spectrum::GermanLow, Spectrum::GermanHigh];
-
-    /// The name used in presets.
-    pub fn name(self) -> &'static str {
-        match self {
-            Spectrum::GermanLow => "german-low",
-            Spectrum::GermanHigh => "german-high",
-        }
-    }
-
-    /// Parse a preset name.
-    pub fn parse(text: &str) -> Option<Spectrum> {
-        Spectrum::ALL.into_iter().find(|k| k.name() == text)
-    }
-
     /// S(Ω), m²/(rad/m), Ω in rad/m.
     pub fn density(self, omega: f64) -> f64 {
         const OMEGA_C: f64 = 0.8246;

@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::named::named_options;
+
 use super::foundation::Foundation;
 use super::irregularity::{Surface, Track};
 pub use super::transit::Transit;
@@ -149,23 +151,7 @@ pub enum VehicleKind {
     Force,
 }
 
-impl VehicleKind {
-    /// Every kind, in the order shown to users.
-    pub const ALL: [VehicleKind; 2] = [VehicleKind::Oscillator, VehicleKind::Force];
-
-    /// The name used in presets.
-    pub fn name(self) -> &'static str {
-        match self {
-            VehicleKind::Oscillator => "oscillator",
-            VehicleKind::Force => "force",
-        }
-    }
-
-    /// Parse a preset name.
-    pub fn parse(text: &str) -> Option<VehicleKind> {
-        VehicleKind::ALL.into_iter().find(|k| k.name() == text)
-    }
-}
+named_options!(VehicleKind { Oscillator => "oscillator", Force => "force" });
 
 /// A single-degree-of-freedom vehicle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::model::named::named_options;
+
 use super::{Bogie, Car, Force, Oscillator, VehicleSpec, Wheels};
 
 /// The vehicle models of the `[[vehicles]]` table.
@@ -21,30 +23,7 @@ pub enum ModelKind {
     Car,
 }
 
-impl ModelKind {
-    /// Every kind, in the order shown to users.
-    pub const ALL: [ModelKind; 4] = [
-        ModelKind::Force,
-        ModelKind::Oscillator,
-        ModelKind::Bogie,
-        ModelKind::Car,
-    ];
-
-    /// The name used in presets.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::Force => "force",
-            ModelKind::Oscillator => "oscillator",
-            ModelKind::Bogie => "bogie",
-            ModelKind::Car => "car",
-        }
-    }
-
-    /// Parse a preset name.
-    pub fn parse(text: &str) -> Option<ModelKind> {
-        ModelKind::ALL.into_iter().find(|k| k.name() == text)
-    }
-}
+named_options!(ModelKind { Force => "force", Oscillator => "oscillator", Bogie => "bogie", Car => "car" });
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
