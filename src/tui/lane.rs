@@ -67,6 +67,14 @@ pub struct Request {
     pub choice: Choice,
 }
 
+/// The request of a tab whose job needs the scenario alone.
+pub fn scenario_request(s: &Session) -> Request {
+    Request {
+        generation: s.generation,
+        choice: Choice::Scenario,
+    }
+}
+
 /// What a lane is doing, as far as the UI knows.
 #[derive(Debug, Clone, PartialEq)]
 pub enum LaneStatus {

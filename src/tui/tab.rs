@@ -126,6 +126,34 @@ macro_rules! tab_lane {
 }
 pub(crate) use tab_lane;
 
+/// The [`Tab::draw`] of a tab laid out as a status line, a legend line and
+/// its charts ([`ui::status_legend_charts`](super::ui::status_legend_charts)),
+/// from its `lane` (of the scenario alone), `legend` and `draw_charts`; `$name` is the
+/// status line's name and `$what` says what is computing.
+macro_rules! status_legend_charts_draw {
+    ($name:literal, $what:literal) => {
+        fn draw(
+            &self,
+            frame: &mut ratatui::Frame,
+            area: ratatui::layout::Rect,
+            s: &$crate::tui::session::Session,
+        ) {
+            let t = &s.theme;
+            $crate::tui::ui::status_legend_charts(
+                frame,
+                area,
+                s,
+                &self.lane,
+                &$crate::tui::lane::scenario_request(s),
+                ($name, $what),
+                |d| self.legend(t, d, area.width),
+                |frame, grid, d| self.draw_charts(frame, grid, t, d),
+            );
+        }
+    };
+}
+pub(crate) use status_legend_charts_draw;
+
 /// Every tab, in order (the digit keys are their positions).
 pub fn all() -> Vec<Box<dyn Tab>> {
     vec![

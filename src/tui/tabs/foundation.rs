@@ -11,12 +11,12 @@ use ratatui::text::Span;
 use super::super::action::Action;
 use super::super::format;
 use super::super::jobs::{self, FOUNDATION_BAND, FoundationData};
-use super::super::lane::{AppJob, Choice, LaneState, Request};
+use super::super::lane::{AppJob, LaneState, scenario_request};
 use super::super::session::Session;
-use super::super::tab::{KeyHelp, Tab, key, tab_lane};
+use super::super::tab::{KeyHelp, Tab, key, status_legend_charts_draw, tab_lane};
 use super::super::theme::{Theme, Tone};
 use super::super::ui::chart::{self, Curve, Look, Plot};
-use super::super::ui::{self, text};
+use super::super::ui::text;
 
 /// The tab's state.
 #[derive(Debug, Default)]
@@ -31,13 +31,6 @@ const KEYS: [KeyHelp; 2] = [
     key("←/→", "move the receptance readout in frequency (0 Hz first: the static compliance)", "readout"),
     key("Home/End", "readout at 0 Hz / at the highest frequency", "ends"),
 ];
-
-fn request(s: &Session) -> Request {
-    Request {
-        generation: s.generation,
-        choice: Choice::Scenario,
-    }
-}
 
 fn law_plot(
     t: &Theme,
@@ -94,22 +87,19 @@ impl Foundation {
     fn draw_charts(&self, frame: &mut Frame, area: Rect, t: &Theme, d: &FoundationData) {
         let rows = Layout::vertical([Constraint::Ratio(1, 2); 2]).split(area);
         let top = Layout::horizontal([Constraint::Ratio(1, 2); 2]).split(rows[0]);
-        let k = law_plot(
-            t,
-            ["K′ (N/m²)", "against f (Hz, log)"],
-            &d.storage,
-            d.data.as_ref().map(|(k, _)| k),
-            &d.mse_storage,
-        );
-        chart::render(frame, top[0], &k, t);
-        let eta = law_plot(
-            t,
-            ["loss factor η = K″/K′", "against f (Hz, log)"],
+        let storage = (&d.storage, d.data.as_ref().map(|(k, _)| k), &d.mse_storage);
+        let loss = (
             &d.loss_factor,
             d.data.as_ref().map(|(_, e)| e),
             &d.mse_loss_factor,
         );
-        chart::render(frame, top[1], &eta, t);
+        for (cell, title, (curve, data, mse)) in [
+            (top[0], "K′ (N/m²)", storage),
+            (top[1], "loss factor η = K″/K′", loss),
+        ] {
+            let plot = law_plot(t, [title, "against f (Hz, log)"], curve, data, mse);
+            chart::render(frame, cell, &plot, t);
+        }
         // The receptance on log-log axes: 0 Hz is read out but not drawn.
         let line = |mse: bool| -> Vec<(f64, f64)> {
             d.receptance
@@ -170,7 +160,7 @@ impl Tab for Foundation {
     fn job(&mut self, s: &Session, shown: bool) -> Option<AppJob> {
         self.lane.activated |= shown;
         self.lane
-            .job_of(request(s), &s.scenario, |s, _| jobs::foundation(s))
+            .job_of(scenario_request(s), &s.scenario, |s, _| jobs::foundation(s))
     }
 
     fn update(&mut self, action: Action, _s: &mut Session) {
@@ -187,19 +177,7 @@ impl Tab for Foundation {
         }
     }
 
-    fn draw(&self, frame: &mut Frame, area: Rect, s: &Session) {
-        let t = &s.theme;
-        ui::status_legend_charts(
-            frame,
-            area,
-            s,
-            &self.lane,
-            &request(s),
-            ("foundation", "foundation law and receptance"),
-            |d| self.legend(t, d, area.width),
-            |frame, grid, d| self.draw_charts(frame, grid, t, d),
-        );
-    }
+    status_legend_charts_draw!("foundation", "foundation law and receptance");
 }
 
 #[cfg(test)]
@@ -207,6 +185,7 @@ mod tests {
     use super::super::testing::{computed, flat, session, text};
     use super::*;
     use crate::modal::{Compliance, ReceptancePoint};
+    use crate::tui::lane::Choice;
 
     fn point(f: f64, exact: f64, mse: f64) -> ReceptancePoint {
         let c = |m: f64| Compliance {

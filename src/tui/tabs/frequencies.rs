@@ -11,12 +11,12 @@ use ratatui::widgets::Paragraph;
 use super::super::action::Action;
 use super::super::format;
 use super::super::jobs::{self, FrequenciesData, ModalSweep};
-use super::super::lane::{Choice, LaneState, Request};
+use super::super::lane::{LaneState, scenario_request};
 use super::super::session::Session;
-use super::super::tab::{KeyHelp, Tab, key, tab_lane};
+use super::super::tab::{KeyHelp, Tab, key, status_legend_charts_draw, tab_lane};
 use super::super::theme::{Theme, Tone};
 use super::super::ui::chart::{self, Curve, Look, Plot};
-use super::super::ui::{self, text};
+use super::super::ui::text;
 
 /// Modes drawn.
 const MODES: usize = 6;
@@ -42,13 +42,6 @@ impl Default for Frequencies {
 const KEYS: [KeyHelp; 1] = [
     key("↑↓", "choose the mode whose marked point is read out under each chart", "mode read out"),
 ];
-
-fn request(s: &Session) -> Request {
-    Request {
-        generation: s.generation,
-        choice: Choice::Scenario,
-    }
-}
 
 /// One chart of a sweep: a curve per mode (its digit as glyph without
 /// colour), the chosen mode on top, the marked points, and the readout.
@@ -164,7 +157,13 @@ impl Frequencies {
 }
 
 impl Tab for Frequencies {
-    tab_lane!("Frequencies", KEYS, lane, request, jobs::frequencies);
+    tab_lane!(
+        "Frequencies",
+        KEYS,
+        lane,
+        scenario_request,
+        jobs::frequencies
+    );
 
     fn update(&mut self, action: Action, _s: &mut Session) {
         match action {
@@ -174,19 +173,7 @@ impl Tab for Frequencies {
         }
     }
 
-    fn draw(&self, frame: &mut Frame, area: Rect, s: &Session) {
-        let t = &s.theme;
-        ui::status_legend_charts(
-            frame,
-            area,
-            s,
-            &self.lane,
-            &request(s),
-            ("frequencies", "frequency sweeps"),
-            |d| self.legend(t, d, area.width),
-            |frame, grid, d| self.draw_charts(frame, grid, t, d),
-        );
-    }
+    status_legend_charts_draw!("frequencies", "frequency sweeps");
 }
 
 #[cfg(test)]
@@ -194,6 +181,7 @@ mod tests {
     use super::super::testing::{computed, session, text};
     use super::*;
     use crate::model::Boundary;
+    use crate::tui::lane::Choice;
 
     /// Six rising lines, mode i at i·100·(1 + x), marked at x = 1.
     fn sweep() -> ModalSweep {

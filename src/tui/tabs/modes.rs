@@ -10,7 +10,7 @@ use ratatui::text::Line;
 use super::super::action::Action;
 use super::super::format;
 use super::super::jobs::{self, ModesData};
-use super::super::lane::{Choice, LaneState, Request};
+use super::super::lane::{LaneState, scenario_request};
 use super::super::session::Session;
 use super::super::tab::{KeyHelp, Tab, key, tab_lane};
 use super::super::theme::Tone;
@@ -45,13 +45,6 @@ const KEYS: [KeyHelp; 2] = [
     key("←/→", "move the cursor along the span (values under each chart)", "cursor"),
     key("↑↓ PgUp PgDn g G", "scroll the mode table", "scroll"),
 ];
-
-fn request(s: &Session) -> Request {
-    Request {
-        generation: s.generation,
-        choice: Choice::Scenario,
-    }
-}
 
 impl Modes {
     /// The cursor's point index in shapes of `n` points.
@@ -131,7 +124,7 @@ impl Modes {
 }
 
 impl Tab for Modes {
-    tab_lane!("Modes", KEYS, lane, request, jobs::modes);
+    tab_lane!("Modes", KEYS, lane, scenario_request, jobs::modes);
 
     fn update(&mut self, action: Action, _s: &mut Session) {
         let Some(d) = self.lane.value() else { return };
@@ -179,7 +172,15 @@ impl Tab for Modes {
                 t.span("(φ_i·sqrt(ρ_bA_bL_b) against x/L_b)", Tone::Dim),
             ]);
         }
-        ui::status(frame, status, s, &self.lane, &request(s), "modes", extra);
+        ui::status(
+            frame,
+            status,
+            s,
+            &self.lane,
+            &scenario_request(s),
+            "modes",
+            extra,
+        );
         let Some(d) = ui::value_or_placeholder(frame, shapes, t, &self.lane, "mode shapes") else {
             return;
         };
@@ -194,6 +195,7 @@ mod tests {
     use super::*;
     use crate::modal::ModeRow;
     use crate::model::Boundary;
+    use crate::tui::lane::Choice;
 
     /// Hand-built data: six straight-line "shapes" whose value at x is i·x
     /// (the other boundary's −i·x), and a table of `modes` rows.

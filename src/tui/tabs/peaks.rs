@@ -76,15 +76,15 @@ type Pick = fn(&PeakPoint) -> [Option<f64>; 2];
 
 fn beam_mm(p: &PeakPoint) -> [Option<f64>; 2] {
     [
-        p.exact.map(|r| r.beam_displacement_peak * 1e3),
-        p.mse.map(|r| r.beam_displacement_peak * 1e3),
+        p.runs.exact.map(|r| r.beam_displacement_peak * 1e3),
+        p.runs.mse.map(|r| r.beam_displacement_peak * 1e3),
     ]
 }
 
 fn accel(p: &PeakPoint) -> [Option<f64>; 2] {
     [
-        p.exact.and_then(|r| r.oscillator_acceleration_peak),
-        p.mse.and_then(|r| r.oscillator_acceleration_peak),
+        p.runs.exact.and_then(|r| r.oscillator_acceleration_peak),
+        p.runs.mse.and_then(|r| r.oscillator_acceleration_peak),
     ]
 }
 
@@ -402,7 +402,7 @@ impl Tab for Peaks {
 mod tests {
     use super::super::testing::{self, computed, session};
     use super::*;
-    use crate::dynamics::RunSummary;
+    use crate::dynamics::{ByMethod, RunSummary};
     use crate::study::PEAK_STUDIES;
     use ratatui::style::Modifier;
 
@@ -424,8 +424,10 @@ mod tests {
             points: (1..=20)
                 .map(|m| PeakPoint {
                     value: m as f64,
-                    exact: Some(summary(scale * m as f64)),
-                    mse: Some(summary(0.8 * scale * m as f64)),
+                    runs: ByMethod {
+                        exact: Some(summary(scale * m as f64)),
+                        mse: Some(summary(0.8 * scale * m as f64)),
+                    },
                     convergence: None,
                 })
                 .collect(),

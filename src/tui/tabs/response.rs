@@ -11,13 +11,14 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
+use crate::dynamics::RunSummary;
 use crate::model::Key;
 use crate::report;
 
 use super::super::action::Action;
 use super::super::format;
 use super::super::jobs::{self, Points, ResponseData};
-use super::super::lane::{AppJob, Choice, Lane, LaneState, Request};
+use super::super::lane::{AppJob, Lane, LaneState, scenario_request};
 use super::super::session::Session;
 use super::super::tab::{KeyHelp, Tab, help_only, key, tab_lane};
 use super::super::theme::{Theme, Tone};
@@ -55,13 +56,6 @@ const KEYS: [KeyHelp; 7] = [
     help_only("v", "show the next vehicle's histories (with several vehicles)"),
     help_only("+/-", "step the last parameter edited (speed at first)"),
 ];
-
-fn request(s: &Session) -> Request {
-    Request {
-        generation: s.generation,
-        choice: Choice::Scenario,
-    }
-}
 
 /// `p` in mm.
 fn mm(p: &Points) -> Points {
@@ -260,6 +254,58 @@ fn number_row(
     ])
 }
 
+/// The peaks over the run under their own heading row.
+fn peak_rows(t: &Theme, e: &RunSummary, m: &RunSummary) -> Vec<TableRow> {
+    let mut rows = Vec::new();
+    let heading = ["peak", "exact", "MSE", "MSE err"];
+    rows.push(TableRow {
+        cells: heading
+            .iter()
+            .map(|h| Line::from(t.span(h, Tone::Dim)))
+            .collect(),
+        style: t.style(Tone::Dim).add_modifier(Modifier::UNDERLINED),
+    });
+    let peak =
+        |label: &str, a: f64, b: f64| number_row(t, label, Some(a * 1e3), Some(b * 1e3), true);
+    rows.push(peak(
+        "|u| beam mm",
+        e.beam_displacement_peak,
+        m.beam_displacement_peak,
+    ));
+    rows.push(peak(
+        "|u| under mm",
+        e.contact_displacement_peak,
+        m.contact_displacement_peak,
+    ));
+    rows.push(peak(
+        "|u| mid mm",
+        e.midspan_displacement_peak,
+        m.midspan_displacement_peak,
+    ));
+    if let (Some(a), Some(b)) = (
+        e.oscillator_acceleration_peak,
+        m.oscillator_acceleration_peak,
+    ) {
+        rows.push(number_row(t, "|a| mass m/s²", Some(a), Some(b), true));
+    }
+    rows
+}
+
+/// The time grid the runs took, one line.
+fn step_note(e: &RunSummary, m: &RunSummary) -> String {
+    if (e.steps, e.dt) == (m.steps, m.dt) {
+        format!("{} steps, dt = {} s", e.steps, format::num(e.dt))
+    } else {
+        format!(
+            "{}/{} steps (exact/MSE), dt = {}/{} s",
+            e.steps,
+            m.steps,
+            format::num(e.dt),
+            format::num(m.dt)
+        )
+    }
+}
+
 /// The numbers: at the scrubbed instant, then the peaks over the run.
 fn numbers_view(t: &Theme, d: &ResponseData, index: usize) -> TableView {
     let f = d.frames.get(index);
@@ -297,37 +343,7 @@ fn numbers_view(t: &Theme, d: &ResponseData, index: usize) -> TableView {
             false,
         ));
     }
-    let heading = ["peak", "exact", "MSE", "MSE err"];
-    rows.push(TableRow {
-        cells: heading
-            .iter()
-            .map(|h| Line::from(t.span(h, Tone::Dim)))
-            .collect(),
-        style: t.style(Tone::Dim).add_modifier(Modifier::UNDERLINED),
-    });
-    let peak =
-        |label: &str, a: f64, b: f64| number_row(t, label, Some(a * 1e3), Some(b * 1e3), true);
-    rows.push(peak(
-        "|u| beam mm",
-        e.beam_displacement_peak,
-        m.beam_displacement_peak,
-    ));
-    rows.push(peak(
-        "|u| under mm",
-        e.contact_displacement_peak,
-        m.contact_displacement_peak,
-    ));
-    rows.push(peak(
-        "|u| mid mm",
-        e.midspan_displacement_peak,
-        m.midspan_displacement_peak,
-    ));
-    if let (Some(a), Some(b)) = (
-        e.oscillator_acceleration_peak,
-        m.oscillator_acceleration_peak,
-    ) {
-        rows.push(number_row(t, "|a| mass m/s²", Some(a), Some(b), true));
-    }
+    rows.extend(peak_rows(t, e, m));
     let mut title =
         vec![vec![t.span(
             &format!("at t = {} s", format::num(time)),
@@ -339,18 +355,7 @@ fn numbers_view(t: &Theme, d: &ResponseData, index: usize) -> TableView {
         title.push(vec![t.span(&a.short, tone)]);
     }
     let header = ["", "exact", "MSE", "MSE − exact"];
-    let grid = if (e.steps, e.dt) == (m.steps, m.dt) {
-        format!("{} steps, dt = {} s", e.steps, format::num(e.dt))
-    } else {
-        format!(
-            "{}/{} steps (exact/MSE), dt = {}/{} s",
-            e.steps,
-            m.steps,
-            format::num(e.dt),
-            format::num(m.dt)
-        )
-    };
-    TableView::new(t, title, &header, rows).footer(grid)
+    TableView::new(t, title, &header, rows).footer(step_note(e, m))
 }
 
 impl Tab for Response {
@@ -359,7 +364,7 @@ impl Tab for Response {
     fn job(&mut self, s: &Session, shown: bool) -> Option<AppJob> {
         self.lane.activated |= shown;
         let compute = |s: &_, ctx: &_| jobs::response(s, ctx).map(Box::new);
-        self.lane.job_of(request(s), &s.scenario, compute)
+        self.lane.job_of(scenario_request(s), &s.scenario, compute)
     }
 
     fn stepped_key(&self, s: &Session) -> Option<Key> {
@@ -438,7 +443,7 @@ impl Tab for Response {
             status,
             s,
             &self.lane,
-            &request(s),
+            &scenario_request(s),
             "exact and MSE runs",
             extra,
         );
@@ -464,6 +469,7 @@ mod tests {
     use super::*;
     use crate::dynamics::RunSummary;
     use crate::study::views::RailFrame;
+    use crate::tui::lane::Choice;
 
     fn summary(u: f64, a: f64) -> RunSummary {
         RunSummary {
