@@ -290,13 +290,14 @@ mod tests {
 
     #[test]
     fn matches_the_textbook_triple_loop_for_odd_shapes() {
-        for (m, k, n) in [
-            (1, 1, 1),
-            (7, 5, 3),
-            (38, 38, 38),
-            (9, 13, 17),
-            (201, 12, 64),
-        ] {
+        // Every combination of sizes below, at and past the kernel's block
+        // edges (1, odd, a multiple of 4, the 201 span points).
+        let sizes = [1, 3, 4, 9, 13, 38, 64, 201];
+        let shapes = sizes
+            .iter()
+            .flat_map(|&m| sizes.iter().map(move |&k| (m, k)))
+            .flat_map(|(m, k)| sizes.iter().map(move |&n| (m, k, n)));
+        for (m, k, n) in shapes {
             let a = DMatrix::from_fn(m, k, |i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
             let b = DMatrix::from_fn(k, n, |i, j| ((i * 5 + j * 2) % 13) as f64 * 0.5 - 3.0);
             let c0 = DMatrix::from_fn(m, n, |i, j| (i + j) as f64);

@@ -164,11 +164,19 @@ fn assemble(
             model.basis.eval_into(model.position(c, t), s);
         }
     }
-    rail_forms(layout, model, forms, shapes, (t, contact));
-    spring_forms(layout, model, forms, t);
-    modal_rows(layout, model, forms, shapes, contact, d, f);
-    acceleration_forms(layout, model, forms, shapes, (t, contact), d, f);
-    vehicle_rows(layout, model, forms, d, f);
+    let shapes = &*shapes;
+    let at = At {
+        layout,
+        model,
+        shapes,
+        t,
+        contact,
+    };
+    rail_forms(&at, forms);
+    spring_forms(&at, forms);
+    modal_rows(&at, forms, d, f);
+    acceleration_forms(&at, forms, d, f);
+    vehicle_rows(&at, forms, d, f);
     // Similarity scaling D̃ = S D S⁻¹, f̃ = S f.
     let scale = &layout.scale;
     let n = scale.len();
@@ -181,6 +189,17 @@ fn assemble(
     for (e, s) in f.as_mut_slice().iter_mut().zip(scale) {
         *e *= s;
     }
+}
+
+/// What every part of the assembly reads: where the variables sit, the
+/// model, the mode shapes under each contact, the time and the window flags.
+#[derive(Clone, Copy)]
+struct At<'s> {
+    layout: &'s Layout,
+    model: &'s DynamicModel,
+    shapes: &'s [Vec<ShapeValues>],
+    t: f64,
+    contact: &'s [bool],
 }
 
 /// (contact, spring number) of every spring on the span.
@@ -196,19 +215,13 @@ fn springs_on_span<'a>(
 }
 
 /// u_s and u̇_s of each spring on the span as forms in q, q̇.
-fn rail_forms(
-    layout: &Layout,
-    model: &DynamicModel,
-    forms: &mut Forms,
-    shapes: &[Vec<ShapeValues>],
-    (t, contact): (f64, &[bool]),
-) {
+fn rail_forms(at: &At, forms: &mut Forms) {
     forms.u.fill(0.0);
     forms.ud.fill(0.0);
-    let mb = layout.mode_base;
-    let speed = model.speed(t);
-    for (c, s) in springs_on_span(layout, contact) {
-        for (i, sh) in shapes[c].iter().enumerate() {
+    let mb = at.layout.mode_base;
+    let speed = at.model.speed(at.t);
+    for (c, s) in springs_on_span(at.layout, at.contact) {
+        for (i, sh) in at.shapes[c].iter().enumerate() {
             forms.u[(s, mb + 2 * i)] = sh.phi;
             forms.ud[(s, mb + 2 * i)] = speed * sh.slope;
             forms.ud[(s, mb + 2 * i + 1)] = sh.phi;
@@ -218,7 +231,8 @@ fn rail_forms(
 
 /// F_s = k aᵀỹ + c aᵀỹ̇ + k R u + c R u̇ − k r − c ṙ (R = A P − I, zero for
 /// the paper's oscillator; r the irregularity under the spring).
-fn spring_forms(layout: &Layout, model: &DynamicModel, forms: &mut Forms, t: f64) {
+fn spring_forms(at: &At, forms: &mut Forms) {
+    let (layout, model, t) = (at.layout, at.model, at.t);
     forms.force.fill(0.0);
     for (c, contact) in model.contacts.iter().enumerate() {
         let (Some(spring), Some(s)) = (&contact.spring, layout.spring[c]) else {
@@ -248,15 +262,8 @@ fn spring_forms(layout: &Layout, model: &DynamicModel, forms: &mut Forms, t: f64
 }
 
 /// The beam-foundation rows (q, q̇, λ) with the contacts' forces on the modes.
-fn modal_rows(
-    layout: &Layout,
-    model: &DynamicModel,
-    forms: &Forms,
-    shapes: &[Vec<ShapeValues>],
-    contact: &[bool],
-    d: &mut DMatrix<f64>,
-    f: &mut DVector<f64>,
-) {
+fn modal_rows(at: &At, forms: &Forms, d: &mut DMatrix<f64>, f: &mut DVector<f64>) {
+    let (layout, model, shapes, contact) = (at.layout, at.model, at.shapes, at.contact);
     let (mb, lb) = (layout.mode_base, layout.lambda_base);
     let nb = model.branches.len();
     for (i, md) in model.modes.iter().enumerate() {
@@ -293,21 +300,13 @@ fn modal_rows(
 
 /// ü_s = Σ_i [φ_i q̈_i + 2φ'_i ẋ q̇_i + (φ''_i ẋ² + φ'_i ẍ) q_i] with q̈ from
 /// the modal rows (docs/THEORY.md §4.2).
-fn acceleration_forms(
-    layout: &Layout,
-    model: &DynamicModel,
-    forms: &mut Forms,
-    shapes: &[Vec<ShapeValues>],
-    (t, contact): (f64, &[bool]),
-    d: &DMatrix<f64>,
-    f: &DVector<f64>,
-) {
+fn acceleration_forms(at: &At, forms: &mut Forms, d: &DMatrix<f64>, f: &DVector<f64>) {
     forms.udd.fill(0.0);
     forms.udd_const.fill(0.0);
-    let mb = layout.mode_base;
-    let (speed, accel) = (model.speed(t), model.acceleration(t));
-    for (c, s) in springs_on_span(layout, contact) {
-        for (i, sh) in shapes[c].iter().enumerate() {
+    let mb = at.layout.mode_base;
+    let (speed, accel) = (at.model.speed(at.t), at.model.acceleration(at.t));
+    for (c, s) in springs_on_span(at.layout, at.contact) {
+        for (i, sh) in at.shapes[c].iter().enumerate() {
             let (q, qd) = (mb + 2 * i, mb + 2 * i + 1);
             for col in 0..d.ncols() {
                 let v = d[(qd, col)];
@@ -323,13 +322,8 @@ fn acceleration_forms(
 }
 
 /// Vehicle rows: ỹ̈ = M⁻¹[M g_t − K(ỹ + P u) − C(ỹ̇ + P u̇) − Σ_s a_s F_s] − P ü.
-fn vehicle_rows(
-    layout: &Layout,
-    model: &DynamicModel,
-    forms: &Forms,
-    d: &mut DMatrix<f64>,
-    f: &mut DVector<f64>,
-) {
+fn vehicle_rows(at: &At, forms: &Forms, d: &mut DMatrix<f64>, f: &mut DVector<f64>) {
+    let (layout, model) = (at.layout, at.model);
     let n = d.ncols();
     for (v, sys) in model.vehicles.iter().enumerate() {
         let base = layout.vehicle_base[v];
