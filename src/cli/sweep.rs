@@ -21,7 +21,7 @@ use crate::report::{self, Provenance};
 use crate::study::grid::{GridSpec, PeakGrid, grid_peaks};
 use crate::study::heatmap::{MapField, heatmap_svg};
 use crate::study::{
-    GridPoint, ModePoint, PeakPoint, Shard, SweepControl, SweepSpec, sweep_modes_shard,
+    GridPoint, ModePoint, PeakPoint, PointRuns, Shard, SweepControl, SweepSpec, sweep_modes_shard,
     sweep_peaks_shard,
 };
 
@@ -231,10 +231,15 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         progress: Some(&progress),
     };
     let opts = options(&args.solve, false);
-    let (method, budget) = (args.solve.method.into(), args.max_total_steps);
+    let how = PointRuns {
+        methods: args.solve.method.into(),
+        options: &opts,
+        max_total_steps: args.max_total_steps,
+        control,
+    };
     if let Some(y) = y {
         let grid = GridSpec { x: spec, y };
-        let result = grid_peaks(&s, &grid, part, method, &opts, budget, control)?;
+        let result = grid_peaks(&s, &grid, part, how)?;
         if let Some(path) = &args.svg {
             if !part.is_whole() {
                 return Err(Error::invalid(
@@ -255,7 +260,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
             out.write(None, result.points, &table)
         }
         Quantity::Peaks => {
-            let result = sweep_peaks_shard(&s, &spec, part, method, &opts, budget, control)?;
+            let result = sweep_peaks_shard(&s, &spec, part, how)?;
             let table = peaks_csv(&result.param, &result.points);
             out.write(None, result.points, &table)
         }
@@ -293,8 +298,8 @@ pub fn peaks_csv(param: &str, points: &[PeakPoint]) -> String {
     }
     let rows = points.iter().map(|p| {
         let mut row = vec![format!("{:e}", p.value)];
-        row.extend(report::run_cells(p.exact.as_ref()));
-        row.extend(report::run_cells(p.mse.as_ref()));
+        row.extend(report::run_cells(p.runs.exact.as_ref()));
+        row.extend(report::run_cells(p.runs.mse.as_ref()));
         row
     });
     report::csv(&header, rows)
@@ -310,8 +315,8 @@ fn grid_csv(result: &PeakGrid) -> String {
     header.extend(errors);
     let rows = result.points.iter().map(|p: &GridPoint| {
         let mut row = vec![format!("{:e}", p.value), format!("{:e}", p.value2)];
-        row.extend(report::run_cells(p.exact.as_ref()));
-        row.extend(report::run_cells(p.mse.as_ref()));
+        row.extend(report::run_cells(p.runs.exact.as_ref()));
+        row.extend(report::run_cells(p.runs.mse.as_ref()));
         for f in MapField::ALL {
             row.push(f.of(p).map(|e| format!("{e:e}")).unwrap_or_default());
         }

@@ -4,8 +4,8 @@
 //! are both built from these.
 
 use super::figure::{LineStyle, Panel, Series};
-use super::sweep::{PeakPoint, SweepControl, run_points, scenarios_for};
-use crate::dynamics::{Methods, RunOptions};
+use super::sweep::{PeakPoint, PointRuns, SweepControl, run_points, scenarios_for};
+use crate::dynamics::RunOptions;
 use crate::error::Result;
 use crate::modal::{ModalBasis, mode_table};
 use crate::model::{Boundary, Key, Scenario};
@@ -134,10 +134,7 @@ pub fn peak_panels(
     let points = run_points(
         &scenarios,
         values,
-        Methods::Both,
-        options,
-        max_total_steps,
-        control,
+        PointRuns::both(options, max_total_steps, control),
     )?;
     Ok((points.clone(), peak_panels_of(&points, x_label, x_log)))
 }
@@ -160,15 +157,17 @@ pub fn peak_panels_of(points: &[PeakPoint], x_label: &str, x_log: bool) -> [Pane
     };
     let beam = pick(&|p| {
         [
-            p.exact.map(|r| r.beam_displacement_peak_dimensionless),
-            p.mse.map(|r| r.beam_displacement_peak_dimensionless),
+            p.runs.exact.map(|r| r.beam_displacement_peak_dimensionless),
+            p.runs.mse.map(|r| r.beam_displacement_peak_dimensionless),
         ]
     });
     let accel = pick(&|p| {
         [
-            p.exact
+            p.runs
+                .exact
                 .and_then(|r| r.oscillator_acceleration_peak_dimensionless),
-            p.mse
+            p.runs
+                .mse
                 .and_then(|r| r.oscillator_acceleration_peak_dimensionless),
         ]
     });

@@ -7,8 +7,8 @@
 use serde::{Deserialize, Serialize};
 
 use super::shard::Shard;
-use super::sweep::{SweepControl, SweepSpec, part, run_points, sweep_key};
-use crate::dynamics::{Convergence, Methods, PeakErrors, RunOptions, RunSummary};
+use super::sweep::{PointRuns, SweepSpec, part, run_points, sweep_key};
+use crate::dynamics::{ByMethod, Convergence, PeakErrors, RunSummary};
 use crate::error::{Error, Result};
 use crate::modal::check_scenario;
 use crate::model::Scenario;
@@ -75,12 +75,9 @@ pub struct GridPoint {
     pub value: f64,
     /// The second parameter's value.
     pub value2: f64,
-    /// Exact run fields.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub exact: Option<RunSummary>,
-    /// MSE run fields.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mse: Option<RunSummary>,
+    /// The run fields of each method (`exact`, `mse`, flattened into the point).
+    #[serde(flatten)]
+    pub runs: ByMethod<RunSummary>,
     /// (MSE − exact)/exact of each peak, signed (negative: MSE is low);
     /// present when both methods ran.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -128,10 +125,7 @@ pub fn grid_peaks(
     base: &Scenario,
     spec: &GridSpec,
     shard: Shard,
-    methods: Methods,
-    options: &RunOptions,
-    max_total_steps: usize,
-    control: SweepControl<'_>,
+    how: PointRuns,
 ) -> Result<PeakGrid> {
     let kx = sweep_key(base, &spec.x.param)?;
     let ky = sweep_key(base, &spec.y.param)
@@ -148,7 +142,7 @@ pub fn grid_peaks(
         })
         .collect::<Result<Vec<_>>>()?;
     let xs: Vec<f64> = pairs.iter().map(|p| p.0).collect();
-    let runs = run_points(&scenarios, &xs, methods, options, max_total_steps, control)?;
+    let runs = run_points(&scenarios, &xs, how)?;
     let points = runs
         .into_iter()
         .zip(&pairs)
@@ -156,12 +150,12 @@ pub fn grid_peaks(
             value: x,
             value2: y,
             mse_error: p
+                .runs
                 .exact
                 .as_ref()
-                .zip(p.mse.as_ref())
+                .zip(p.runs.mse.as_ref())
                 .map(|(e, m)| mse_error(e, m)),
-            exact: p.exact,
-            mse: p.mse,
+            runs: p.runs,
             convergence: p.convergence,
         })
         .collect();
@@ -177,13 +171,7 @@ mod tests {
     use super::*;
 
     fn spec(param: &str, from: f64, to: f64, points: usize, log: bool) -> SweepSpec {
-        SweepSpec {
-            param: param.into(),
-            from,
-            to,
-            points,
-            log,
-        }
+        SweepSpec::new(param, (from, to), points, log)
     }
 
     #[test]

@@ -28,6 +28,6 @@ pub use receptance::receptance_study;
 pub use shard::Shard;
 pub use svg::study_svg;
 pub use sweep::{
-    DEFAULT_MAX_SWEEP_STEPS, ModePoint, ModeSweep, PeakPoint, PeakSweep, SweepControl, SweepSpec,
-    sweep_modes, sweep_modes_shard, sweep_peaks, sweep_peaks_shard,
+    DEFAULT_MAX_SWEEP_STEPS, ModePoint, ModeSweep, PeakPoint, PeakSweep, PointRuns, Sweep,
+    SweepControl, SweepSpec, sweep_modes, sweep_modes_shard, sweep_peaks, sweep_peaks_shard,
 };

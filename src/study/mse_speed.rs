@@ -3,8 +3,8 @@
 //! acceleration peak, speeds 10 … 100 m/s (docs/THEORY.md §7).
 
 use super::figure::{LineStyle, Panel, Series, Study};
-use super::sweep::{SweepControl, SweepSpec, sweep_peaks};
-use crate::dynamics::{Methods, RunOptions};
+use super::sweep::{PointRuns, SweepControl, SweepSpec, sweep_peaks};
+use crate::dynamics::RunOptions;
 use crate::error::Result;
 use crate::model::fields::SPEED;
 use crate::model::preset::{EMBEDDED, load_preset};
@@ -35,24 +35,15 @@ pub fn mse_against_speed(
             p(k, EMBEDDED.len());
         }
         let s = load_preset(name)?;
-        let sweep = sweep_peaks(
-            &s,
-            &spec,
-            Methods::Both,
-            options,
-            max_total_steps,
-            SweepControl {
-                cancel: None,
-                progress: None,
-            },
-        )?;
+        let how = PointRuns::both(options, max_total_steps, SweepControl::default());
+        let sweep = sweep_peaks(&s, &spec, how)?;
         let error =
             |pick: &dyn Fn(&crate::dynamics::RunSummary) -> Option<f64>| -> (Vec<f64>, Vec<f64>) {
                 sweep
                     .points
                     .iter()
                     .filter_map(|p| {
-                        let (e, m) = (pick(p.exact.as_ref()?)?, pick(p.mse.as_ref()?)?);
+                        let (e, m) = (pick(p.runs.exact.as_ref()?)?, pick(p.runs.mse.as_ref()?)?);
                         Some((p.value, 100.0 * (m / e - 1.0)))
                     })
                     .unzip()

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{
-    Control, Convergence, Methods, RunOptions, RunSummary, check_scheme_size, check_work,
+    ByMethod, Control, Convergence, Methods, RunOptions, RunSummary, check_scheme_size, check_work,
     plan_grid, run_scenario, work_steps,
 };
 use crate::error::{Error, Limit, Result};
@@ -51,13 +51,8 @@ pub struct SweepSpec {
 }
 
 impl SweepSpec {
-    /// The values of `param` from `from` to `to` (a convenience for fixed ranges).
-    pub fn range(
-        param: &str,
-        (from, to): (f64, f64),
-        points: usize,
-        log: bool,
-    ) -> Result<Vec<f64>> {
+    /// `points` values of `param` from `from` to `to`, log-spaced if `log`.
+    pub fn new(param: &str, (from, to): (f64, f64), points: usize, log: bool) -> SweepSpec {
         SweepSpec {
             param: param.into(),
             from,
@@ -65,7 +60,16 @@ impl SweepSpec {
             points,
             log,
         }
-        .values()
+    }
+
+    /// The values of `param` from `from` to `to` (a convenience for fixed ranges).
+    pub fn range(
+        param: &str,
+        (from, to): (f64, f64),
+        points: usize,
+        log: bool,
+    ) -> Result<Vec<f64>> {
+        SweepSpec::new(param, (from, to), points, log).values()
     }
 
     /// The swept values, refusing an empty, non-finite or non-positive-log range.
@@ -135,25 +139,25 @@ pub fn sweep_key(base: &Scenario, param: &str) -> Result<Key> {
 pub struct PeakPoint {
     /// The swept value.
     pub value: f64,
-    /// Exact run fields.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub exact: Option<RunSummary>,
-    /// MSE run fields.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub mse: Option<RunSummary>,
+    /// The run fields of each method (`exact`, `mse`, flattened into the point).
+    #[serde(flatten)]
+    pub runs: ByMethod<RunSummary>,
     /// How converged the point's peaks are (the `run` JSON's object).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub convergence: Option<Convergence>,
 }
 
-/// A peaks sweep.
+/// A sweep of one key: its points in order (`sweep` JSON contract).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct PeakSweep {
+pub struct Sweep<P> {
     /// The swept key.
     pub param: String,
     /// The points in order.
-    pub points: Vec<PeakPoint>,
+    pub points: Vec<P>,
 }
+
+/// A peaks sweep.
+pub type PeakSweep = Sweep<PeakPoint>;
 
 /// One point of a modes sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -165,13 +169,7 @@ pub struct ModePoint {
 }
 
 /// A modes sweep.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ModeSweep {
-    /// The swept key.
-    pub param: String,
-    /// The points in order.
-    pub points: Vec<ModePoint>,
-}
+pub type ModeSweep = Sweep<ModePoint>;
 
 /// Progress and cancellation for a sweep.
 #[derive(Clone, Copy, Default)]
@@ -224,15 +222,58 @@ fn check_sweep_budget(
     Ok(())
 }
 
+/// How every point of a sweep or a map is run.
+#[derive(Clone, Copy)]
+pub struct PointRuns<'a> {
+    /// Exact, MSE or both.
+    pub methods: Methods,
+    /// Each point's run options.
+    pub options: &'a RunOptions,
+    /// The step budget over all the points.
+    pub max_total_steps: usize,
+    /// Progress and cancellation.
+    pub control: SweepControl<'a>,
+}
+
+impl<'a> PointRuns<'a> {
+    /// Both methods, with `options`, a budget of `max_total_steps` and
+    /// `control`.
+    pub fn both(
+        options: &'a RunOptions,
+        max_total_steps: usize,
+        control: SweepControl<'a>,
+    ) -> Self {
+        PointRuns {
+            methods: Methods::Both,
+            options,
+            max_total_steps,
+            control,
+        }
+    }
+
+    /// `methods` with `options`, no step budget, no progress or cancel.
+    pub fn unbudgeted(methods: Methods, options: &'a RunOptions) -> Self {
+        PointRuns {
+            methods,
+            options,
+            max_total_steps: usize::MAX,
+            control: SweepControl::default(),
+        }
+    }
+}
+
 /// Run every scenario (in parallel) and collect the peaks.
 pub fn run_points(
     scenarios: &[Scenario],
     values: &[f64],
-    methods: Methods,
-    options: &RunOptions,
-    max_total_steps: usize,
-    control: SweepControl<'_>,
+    how: PointRuns,
 ) -> Result<Vec<PeakPoint>> {
+    let PointRuns {
+        methods,
+        options,
+        max_total_steps,
+        control,
+    } = how;
     check_sweep_budget(scenarios, methods, options, max_total_steps)?;
     let done = AtomicUsize::new(0);
     let total = scenarios.len();
@@ -258,8 +299,10 @@ pub fn run_points(
             }
             Ok(PeakPoint {
                 value,
-                exact: run.report.exact,
-                mse: run.report.mse,
+                runs: ByMethod {
+                    exact: run.report.exact,
+                    mse: run.report.mse,
+                },
                 convergence: run.report.convergence,
             })
         })
@@ -267,23 +310,8 @@ pub fn run_points(
 }
 
 /// Sweep `spec.param` and run each point.
-pub fn sweep_peaks(
-    base: &Scenario,
-    spec: &SweepSpec,
-    methods: Methods,
-    options: &RunOptions,
-    max_total_steps: usize,
-    control: SweepControl<'_>,
-) -> Result<PeakSweep> {
-    sweep_peaks_shard(
-        base,
-        spec,
-        Shard::WHOLE,
-        methods,
-        options,
-        max_total_steps,
-        control,
-    )
+pub fn sweep_peaks(base: &Scenario, spec: &SweepSpec, how: PointRuns) -> Result<PeakSweep> {
+    sweep_peaks_shard(base, spec, Shard::WHOLE, how)
 }
 
 /// Run the points of one part of the sweep (`study::shard`): each point is
@@ -294,24 +322,14 @@ pub fn sweep_peaks_shard(
     base: &Scenario,
     spec: &SweepSpec,
     shard: Shard,
-    methods: Methods,
-    options: &RunOptions,
-    max_total_steps: usize,
-    control: SweepControl<'_>,
+    how: PointRuns,
 ) -> Result<PeakSweep> {
     let key = sweep_key(base, &spec.param)?;
     let values = shard.select(&spec.values()?);
     let scenarios = scenarios_for(base, &values, &|s, v| key.set_number(s, v))?;
     Ok(PeakSweep {
         param: spec.param.clone(),
-        points: run_points(
-            &scenarios,
-            &values,
-            methods,
-            options,
-            max_total_steps,
-            control,
-        )?,
+        points: run_points(&scenarios, &values, how)?,
     })
 }
 

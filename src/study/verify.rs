@@ -19,7 +19,7 @@ use serde::Serialize;
 
 use super::definitions::{PEAK_STUDIES, k1_ratio};
 use super::paper::paper_case;
-use super::sweep::{SweepControl, run_points};
+use super::sweep::{PointRuns, run_points};
 use crate::dynamics::{Control, Methods, RunOptions, RunResult, Scheme, run_scenario};
 use crate::error::{Error, Result};
 use crate::modal::ModalBasis;
@@ -78,11 +78,36 @@ pub struct Check {
     pub elapsed_ms: f64,
 }
 
-impl Check {
-    fn new(
-        name: &str,
-        what: &str,
-        source: &str,
+/// A check before its numbers: its name, what it checks and where the
+/// reference comes from.
+struct Claim<'a> {
+    name: &'a str,
+    what: &'a str,
+    source: &'a str,
+}
+
+fn claim<'a>(name: &'a str, what: &'a str, source: &'a str) -> Claim<'a> {
+    Claim { name, what, source }
+}
+
+impl Claim<'_> {
+    /// |value − reference| ≤ tolerance·|reference|.
+    fn equal(self, pair: (f64, f64), tolerance: f64) -> Check {
+        self.judged(pair, tolerance, Comparison::Equal)
+    }
+
+    /// value ≥ reference.
+    fn at_least(self, pair: (f64, f64)) -> Check {
+        self.judged(pair, 0.0, Comparison::AtLeast)
+    }
+
+    /// value ≤ reference (+ tolerance when the reference is 0).
+    fn at_most(self, pair: (f64, f64), tolerance: f64) -> Check {
+        self.judged(pair, tolerance, Comparison::AtMost)
+    }
+
+    fn judged(
+        self,
         (reference, value): (f64, f64),
         tolerance: f64,
         comparison: Comparison,
@@ -99,9 +124,9 @@ impl Check {
             Comparison::AtMost => (signed, signed <= tolerance),
         };
         Check {
-            name: name.into(),
-            what: what.into(),
-            source: source.into(),
+            name: self.name.into(),
+            what: self.what.into(),
+            source: self.source.into(),
             reference,
             value,
             relative_error,
@@ -168,6 +193,16 @@ fn moving_force(k0: f64, speed: f64) -> Result<Scenario> {
     s.beam.damping_ratio = 0.0;
     s.transit.speed = speed;
     s.analysis.tail = 0.0;
+    Ok(s)
+}
+
+/// A force at `speed` m/s over a `length` m span with damping ratio
+/// `damping_ratio` on the checks' Winkler bed, in `modes` modes.
+fn winkler_span(speed: f64, length: f64, damping_ratio: f64, modes: usize) -> Result<Scenario> {
+    let mut s = moving_force(WINKLER_K0, speed)?;
+    s.beam.length = length;
+    s.beam.damping_ratio = damping_ratio;
+    s.analysis.modes = modes;
     Ok(s)
 }
 
@@ -275,14 +310,7 @@ fn fryba(k0_over_bending: Option<f64>, alpha: f64, name: &str) -> Result<Check> 
             ", no foundation"
         }
     );
-    Ok(Check::new(
-        name,
-        &what,
-        FRYBA_SERIES,
-        (reference, value),
-        1e-3,
-        Comparison::Equal,
-    ))
+    Ok(claim(name, &what, FRYBA_SERIES).equal((reference, value), 1e-3))
 }
 
 /// A slow force on a 30 m span on a Winkler foundation: under the load at
@@ -291,23 +319,18 @@ fn fryba(k0_over_bending: Option<f64>, alpha: f64, name: &str) -> Result<Check> 
 /// by e^{−10}); the speed, 4.6 % of the critical one, raises it by
 /// 1/sqrt(1 − α²) − 1 ≈ 1e-3.
 fn hetenyi() -> Result<Check> {
-    let mut s = moving_force(WINKLER_K0, 20.0)?;
-    s.beam.length = 30.0;
-    s.beam.damping_ratio = 0.01;
-    s.analysis.modes = 60;
+    let s = winkler_span(20.0, 30.0, 0.01, 60)?;
     let k0 = s.foundation.equilibrium_modulus;
     let beta = (k0 / (4.0 * s.beam.flexural_stiffness())).powf(0.25);
     let p = weight(&s);
     let reference = p * beta / (2.0 * k0);
     let value = exact_run(&s, Scheme::Fast)?.peaks.midspan_displacement_peak;
-    Ok(Check::new(
+    Ok(claim(
         "hetenyi-winkler",
         "peak mid-span deflection of a 30 m span on Winkler K0 under a slow force (20 m/s)",
         HETENYI,
-        (reference, value),
-        3e-3,
-        Comparison::Equal,
-    ))
+    )
+    .equal((reference, value), 3e-3))
 }
 
 /// The critical speed of a beam on a Winkler foundation,
@@ -317,10 +340,7 @@ fn hetenyi() -> Result<Check> {
 /// among 0.7 … 1.3 v_cr in steps of 0.05 v_cr, refined by a parabola through
 /// the largest and its neighbours.
 fn critical_speed() -> Result<Check> {
-    let mut base = moving_force(WINKLER_K0, 1.0)?;
-    base.beam.length = 60.0;
-    base.beam.damping_ratio = 0.05;
-    base.analysis.modes = 120;
+    let base = winkler_span(1.0, 60.0, 0.05, 120)?;
     let rho_a = base.beam.mass_per_length();
     let v_cr = (4.0 * WINKLER_K0 * base.beam.flexural_stiffness() / (rho_a * rho_a)).powf(0.25);
     let speeds: Vec<f64> = (0..13).map(|k| v_cr * (0.7 + 0.05 * k as f64)).collect();
@@ -335,14 +355,15 @@ fn critical_speed() -> Result<Check> {
     let points = run_points(
         &scenarios,
         &speeds,
-        Methods::Exact,
-        &RunOptions::default(),
-        usize::MAX,
-        SweepControl::default(),
+        PointRuns::unbudgeted(Methods::Exact, &RunOptions::default()),
     )?;
     let w: Vec<f64> = points
         .iter()
-        .map(|p| p.exact.map_or(f64::NAN, |e| e.midspan_displacement_peak))
+        .map(|p| {
+            p.runs
+                .exact
+                .map_or(f64::NAN, |e| e.midspan_displacement_peak)
+        })
         .collect();
     let k = (1..w.len() - 1)
         .max_by(|&i, &j| w[i].total_cmp(&w[j]))
@@ -350,14 +371,12 @@ fn critical_speed() -> Result<Check> {
     let (a, b, c) = (w[k - 1], w[k], w[k + 1]);
     let offset = 0.5 * (a - c) / (a - 2.0 * b + c);
     let value = speeds[k] + offset * 0.05 * v_cr;
-    Ok(Check::new(
+    Ok(claim(
         "critical-speed",
         "speed of the largest moving-force response of a 60 m span on Winkler K0 (m/s)",
         FRYBA_CRITICAL,
-        (v_cr, value),
-        0.03,
-        Comparison::Equal,
-    ))
+    )
+    .equal((v_cr, value), 0.03))
 }
 
 /// Nodes and weights of the composite Simpson rule with `n` (even)
@@ -405,17 +424,15 @@ fn orthonormality(boundary: Boundary, name: &str) -> Result<Check> {
     let identity = |j: usize| if j / n == j % n { 1.0 } else { 0.0 };
     let worst = (gram.iter().enumerate()).fold(0.0f64, |m, (j, g)| m.max((g - identity(j)).abs()));
     let worst = if n == modes { worst } else { f64::NAN };
-    Ok(Check::new(
+    Ok(claim(
         name,
         &format!(
             "max |ρA∫φiφk dx − δik| over the first {modes} modes, {} beam",
             boundary.name()
         ),
         ORTHONORMAL,
-        (0.0, worst),
-        1e-9,
-        Comparison::AtMost,
-    ))
+    )
+    .at_most((0.0, worst), 1e-9))
 }
 
 /// 1 − MSE/exact of the four peaks of one scenario; the smallest.
@@ -446,14 +463,12 @@ fn least_underestimate(s: &Scenario) -> Result<f64> {
 /// more than 15 %.
 fn mse_underestimates() -> Result<Check> {
     let value = least_underestimate(&paper_case())?;
-    Ok(Check::new(
+    Ok(claim(
         "mse-underestimates-6.4",
         "smallest 1 − MSE/exact of the four peaks on the paper's §6.4 case (uic60-soft)",
         PAPER_6_4,
-        (0.15, value),
-        0.0,
-        Comparison::AtLeast,
-    ))
+    )
+    .at_least((0.15, value)))
 }
 
 /// The paper's main finding (Figs. 6–10): MSE is below exact — the peak beam
@@ -485,14 +500,11 @@ fn mse_below_exact() -> Result<Check> {
     let points = run_points(
         &scenarios,
         &values,
-        Methods::Both,
-        &RunOptions::default(),
-        usize::MAX,
-        SweepControl::default(),
+        PointRuns::unbudgeted(Methods::Both, &RunOptions::default()),
     )?;
     let mut worst = f64::NEG_INFINITY;
     for p in &points {
-        let (Some(e), Some(m)) = (&p.exact, &p.mse) else {
+        let (Some(e), Some(m)) = (&p.runs.exact, &p.runs.mse) else {
             return Err(Error::invalid("verify", "one method", "both methods"));
         };
         worst = worst.max(m.beam_displacement_peak / e.beam_displacement_peak - 1.0);
@@ -503,17 +515,11 @@ fn mse_below_exact() -> Result<Check> {
             worst = worst.max(b / a - 1.0);
         }
     }
-    Ok(Check::new(
-        "mse-below-exact-figures",
-        &format!(
-            "largest MSE/exact − 1 of the beam and acceleration peaks over the paper's {} points of Figs. 6–10",
-            points.len()
-        ),
-        PAPER_FIGURES,
-        (0.0, worst),
-        0.0,
-        Comparison::AtMost,
-    ))
+    let what = format!(
+        "largest MSE/exact − 1 of the beam and acceleration peaks over the paper's {} points of Figs. 6–10",
+        points.len()
+    );
+    Ok(claim("mse-below-exact-figures", &what, PAPER_FIGURES).at_most((0.0, worst), 0.0))
 }
 
 /// The structured fast scheme against the paper's dense reference scheme
@@ -553,14 +559,8 @@ fn fast_vs_reference() -> Result<Check> {
                 .total_cmp(&((b.1 - b.0) / b.0).abs())
         })
         .unwrap_or((f64::NAN, f64::NAN));
-    Ok(Check::new(
-        "fast-vs-reference",
-        "the exact method's peak that differs most between the fast and the reference scheme, §6.4 case",
-        REFERENCE_SCHEME,
-        (reference, value),
-        1e-3,
-        Comparison::Equal,
-    ))
+    let what = "the exact method's peak that differs most between the fast and the reference scheme, §6.4 case";
+    Ok(claim("fast-vs-reference", what, REFERENCE_SCHEME).equal((reference, value), 1e-3))
 }
 
 #[cfg(test)]
@@ -590,13 +590,13 @@ mod tests {
 
     #[test]
     fn comparisons_pass_and_fail_as_stated() {
-        let eq = Check::new("a", "", "", (2.0, 2.001), 1e-3, Comparison::Equal);
+        let eq = claim("a", "", "").equal((2.0, 2.001), 1e-3);
         assert!(eq.pass && (eq.relative_error - 5e-4).abs() < 1e-12);
-        assert!(!Check::new("a", "", "", (2.0, 2.01), 1e-3, Comparison::Equal).pass);
-        assert!(Check::new("a", "", "", (0.15, 0.17), 0.0, Comparison::AtLeast).pass);
-        assert!(!Check::new("a", "", "", (0.15, 0.14), 0.0, Comparison::AtLeast).pass);
-        assert!(Check::new("a", "", "", (0.0, -0.1), 0.0, Comparison::AtMost).pass);
-        assert!(!Check::new("a", "", "", (0.0, 1e-8), 1e-9, Comparison::AtMost).pass);
-        assert!(!Check::new("a", "", "", (1.0, f64::NAN), 1.0, Comparison::Equal).pass);
+        assert!(!claim("a", "", "").equal((2.0, 2.01), 1e-3).pass);
+        assert!(claim("a", "", "").at_least((0.15, 0.17)).pass);
+        assert!(!claim("a", "", "").at_least((0.15, 0.14)).pass);
+        assert!(claim("a", "", "").at_most((0.0, -0.1), 0.0).pass);
+        assert!(!claim("a", "", "").at_most((0.0, 1e-8), 1e-9).pass);
+        assert!(!claim("a", "", "").equal((1.0, f64::NAN), 1.0).pass);
     }
 }
