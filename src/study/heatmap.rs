@@ -196,7 +196,9 @@ pub fn heatmap_svg(spec: &GridSpec, grid: &PeakGrid, field: MapField) -> Result<
         draw_bar(&bar, top)?;
         root.present().map_err(draw_error)?;
     }
-    Ok(shrink(&text, size))
+    // Cells meet edge to edge: drawn anti-aliased, each shared edge shows
+    // a faint seam of the background, so rectangles are drawn crisp.
+    Ok(shrink(&text, size).replace("<rect ", "<rect shape-rendering=\"crispEdges\" "))
 }
 
 /// The colour bar: 0 … `top` (a fraction) in per cent, with the 10 % level
@@ -245,6 +247,7 @@ fn draw_bar(area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>, top: f64
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::SweepSpec;
 
     #[test]
     fn the_colour_scale_runs_from_viridis_dark_to_yellow() {
@@ -252,6 +255,63 @@ mod tests {
         assert_eq!(colour(1.0), RGBColor(253, 231, 37));
         assert_eq!(colour(2.0), colour(1.0));
         assert_eq!(colour(f64::NAN), colour(0.0));
+    }
+
+    /// A 3 × 2 map drawn by hand: each cell is one crisp rectangle, the
+    /// largest error in the scale's top colour, the smallest (0) in its
+    /// bottom one, a cell without an error in grey.
+    #[test]
+    fn a_map_draws_each_cell_crisp_in_its_colour() {
+        let spec = GridSpec {
+            x: SweepSpec::new("pi9", (1e-3, 1e-1), 3, true),
+            y: SweepSpec::new("pi7", (1.0, 2.0), 2, false),
+        };
+        let errors = [
+            Some(0.0),
+            Some(0.1),
+            Some(0.2),
+            Some(0.05),
+            None,
+            Some(-0.4),
+        ];
+        let points = errors
+            .iter()
+            .enumerate()
+            .map(|(k, e)| GridPoint {
+                value: k as f64,
+                value2: 0.0,
+                runs: crate::dynamics::ByMethod {
+                    exact: None,
+                    mse: None,
+                },
+                mse_error: e.map(|e| crate::dynamics::PeakErrors {
+                    beam_displacement_peak: e,
+                    contact_displacement_peak: e,
+                    midspan_displacement_peak: e,
+                    oscillator_acceleration_peak: None,
+                }),
+                convergence: None,
+            })
+            .collect();
+        let grid = PeakGrid {
+            param: "pi9".into(),
+            param2: "pi7".into(),
+            points,
+        };
+        let svg = heatmap_svg(&spec, &grid, MapField::BeamDisplacement).unwrap();
+        let rects: Vec<&str> = svg.split("<rect ").skip(1).collect();
+        assert!(
+            rects
+                .iter()
+                .all(|r| r.starts_with("shape-rendering=\"crispEdges\""))
+        );
+        let fill = |c: RGBColor| format!("fill=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+        let cells = |c: RGBColor| rects.iter().filter(|r| r.contains(&fill(c))).count();
+        // The largest |error| (0.4) and the smallest (0), each one cell (the
+        // colour bar's segments take their mid-colours).
+        assert_eq!(cells(colour(1.0)), 1);
+        assert_eq!(cells(colour(0.0)), 1);
+        assert_eq!(cells(RGBColor(200, 200, 200)), 1);
     }
 
     #[test]
