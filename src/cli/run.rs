@@ -22,6 +22,7 @@ pub fn options(solve: &SolveArgs, keep_history: bool) -> RunOptions {
         keep_history,
         history_stride: 1,
         max_steps: solve.max_steps,
+        static_deflection: true,
     }
 }
 

@@ -50,6 +50,10 @@ pub struct RunOptions {
     pub history_stride: usize,
     /// Refuse runs needing more time steps than this.
     pub max_steps: usize,
+    /// Also find the static deflection peak under the same loads creeping
+    /// over the span, and with it the dynamic amplification (one
+    /// quasi-static pass; sweeps, which report neither, turn it off).
+    pub static_deflection: bool,
 }
 
 impl Default for RunOptions {
@@ -59,6 +63,7 @@ impl Default for RunOptions {
             keep_history: false,
             history_stride: 1,
             max_steps: DEFAULT_MAX_STEPS,
+            static_deflection: true,
         }
     }
 }

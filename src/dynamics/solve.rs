@@ -148,7 +148,7 @@ fn run_fixed(
     let mut estimates = [None, None];
     for (idx, &method) in methods.list().iter().enumerate() {
         let model = DynamicModel::with_basis(scenario, method, basis.clone())?;
-        if idx == 0 {
+        if idx == 0 && options.static_deflection {
             out.report.static_displacement_peak = static_peak(&model);
         }
         let progress_fn = control.progress;
@@ -307,6 +307,7 @@ fn companion(
 ) -> Result<ScenarioRun> {
     let quiet = RunOptions {
         keep_history: false,
+        static_deflection: false,
         ..*options
     };
     let control = Control {

@@ -275,6 +275,11 @@ pub fn run_points(
         control,
     } = how;
     check_sweep_budget(scenarios, methods, options, max_total_steps)?;
+    // A point reports its peaks, not the static deflection.
+    let options = &RunOptions {
+        static_deflection: false,
+        ..*options
+    };
     let done = AtomicUsize::new(0);
     let total = scenarios.len();
     scenarios
