@@ -966,3 +966,27 @@ fn study_mse_speed_is_the_run_error_at_each_speed_on_every_preset() {
         y[k]
     );
 }
+
+/// Each vehicle says how many points it touches the rail at: a force and an
+/// oscillator one, a two-axle bogie two, a car on two such bogies four (the
+/// presets' descriptions); with several contacts the text lists the vehicle.
+#[test]
+fn each_vehicle_counts_its_contacts() {
+    for (preset, kinds) in [
+        ("moving-force", vec![1]),
+        ("uic60-soft", vec![1]),
+        ("bogie", vec![2]),
+        ("car", vec![4]),
+    ] {
+        let run = json(&["run", "--preset", preset, "--method", "exact", "--format", "json"]);
+        let counts: Vec<u64> = run["vehicles"]
+            .as_array()
+            .expect("vehicles")
+            .iter()
+            .map(|v| v["contacts"].as_u64().expect("contacts"))
+            .collect();
+        assert_eq!(counts, kinds, "{preset}");
+    }
+    let text = ok(&["run", "--preset", "bogie", "--method", "exact", "--format", "text"]);
+    assert!(text.contains("vehicles[0] (bogie): body acceleration"), "{text}");
+}

@@ -11,6 +11,7 @@ use super::args::{FitArgs, FitFormat, FoundationAction, FoundationArgs, Material
 use crate::error::{Error, Result};
 use crate::model::fit::{Fit, GRID_REACH, fit_law, refine};
 use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
+use crate::model::limits::MAX_MATERIAL_POINTS;
 use crate::model::pad::{PadMaterial, materials};
 use crate::report;
 
@@ -148,11 +149,11 @@ fn material(args: &MaterialArgs) -> Result<String> {
             format!("a frequency > --from ({} Hz)", args.from),
         ));
     }
-    if !(2..=10_000).contains(&args.points) {
+    if !(2..=MAX_MATERIAL_POINTS).contains(&args.points) {
         return Err(Error::invalid(
             "--points",
             args.points,
-            "a whole number from 2 to 10000",
+            format!("a whole number from 2 to {MAX_MATERIAL_POINTS}"),
         ));
     }
     let mut out = format!(

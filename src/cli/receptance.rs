@@ -9,11 +9,9 @@ use crate::atomic::write_atomically;
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ReceptancePoint, receptance as compute};
 use crate::model::FoundationLaw;
+use crate::model::limits::MAX_RECEPTANCE_POINTS;
 use crate::report::{self, Provenance};
 use crate::study::{receptance_study, study_svg};
-
-/// Largest number of frequencies.
-const MAX_POINTS: usize = 100_000;
 
 fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
     let (a, b, n) = (args.from, args.to, args.points);
@@ -30,11 +28,11 @@ fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
             format!("a frequency ≥ --from ({a} Hz)"),
         ));
     }
-    if !(1..=MAX_POINTS).contains(&n) || (n == 1 && b > a) {
+    if !(1..=MAX_RECEPTANCE_POINTS).contains(&n) || (n == 1 && b > a) {
         return Err(Error::invalid(
             "--points",
             n,
-            format!("a whole number from 2 to {MAX_POINTS} (1 when --from equals --to)"),
+            format!("a whole number from 2 to {MAX_RECEPTANCE_POINTS} (1 when --from equals --to)"),
         ));
     }
     Ok((0..n)

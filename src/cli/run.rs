@@ -195,11 +195,7 @@ fn grid_text(run: &RunReport) -> String {
 /// One line per vehicle (exact, else MSE) and the dynamic amplification,
 /// when the run has more than one contact with the rail.
 fn vehicle_lines(run: &RunReport) -> String {
-    let several = run.vehicles.len() > 1
-        || run
-            .vehicles
-            .iter()
-            .any(|v| v.kind == "bogie" || v.kind == "car");
+    let several = run.vehicles.len() > 1 || run.vehicles.iter().any(|v| v.contacts > 1);
     if !several {
         return String::new();
     }

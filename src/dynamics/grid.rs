@@ -9,7 +9,7 @@
 use std::f64::consts::PI;
 
 use crate::modal::highest_frequency;
-use crate::model::Scenario;
+use crate::model::{FoundationLaw, Scenario};
 
 /// A run of equal steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,7 +48,7 @@ pub fn rule_step(scenario: &Scenario) -> f64 {
     if w_m > 0.0 {
         dt = dt.min(2.0 * PI / w_m / 8.0);
     }
-    for b in &scenario.foundation.maxwell {
+    for b in &scenario.foundation.internal_form().branches {
         dt = dt.min(b.relaxation_time / 5.0);
     }
     if let Some(cap) = scenario.analysis.max_step {

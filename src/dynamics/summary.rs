@@ -151,6 +151,9 @@ pub struct VehicleReport {
     pub kind: String,
     /// Its front contact behind x = 0 at t = 0, m.
     pub offset: f64,
+    /// How many points it touches the rail at (a force or a wheel each).
+    #[serde(default)]
+    pub contacts: usize,
     /// Its peaks by the paper's method.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub exact: Option<VehiclePeaks>,

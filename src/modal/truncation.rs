@@ -99,7 +99,7 @@ mod tests {
         let s = load_preset("uic60-soft").unwrap();
         let basis = ModalBasis::of(&s);
         let rho_a = s.beam.mass_per_length();
-        let k0 = s.foundation.equilibrium_modulus;
+        let k0 = s.foundation.equilibrium_modulus();
         let alpha1 =
             s.beam.flexural_stiffness() / rho_a * (std::f64::consts::PI / s.beam.length).powi(4);
         let w = |i: usize| 1.0 / (alpha1 * (i as f64).powi(4) + k0 / rho_a);

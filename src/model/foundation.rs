@@ -147,6 +147,15 @@ impl FoundationLaw for Foundation {
 }
 
 impl Foundation {
+    /// A Winkler bed: the spring K0 alone, N/m².
+    pub fn winkler(k0: f64) -> Foundation {
+        Foundation {
+            equilibrium_modulus: k0,
+            damping: 0.0,
+            maxwell: Vec::new(),
+        }
+    }
+
     /// Storage modulus K′(ω) = K0 + Σ K_k (τ_kω)²/(1 + (τ_kω)²), N/m².
     pub fn storage_modulus(&self, omega: f64) -> f64 {
         self.equilibrium_modulus

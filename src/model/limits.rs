@@ -22,5 +22,9 @@ pub const DEFAULT_MAX_STEPS: usize = 2_000_000;
 pub const DEFAULT_MAX_SWEEP_STEPS: usize = 50_000_000;
 /// Most points a sweep may have.
 pub const MAX_POINTS: usize = 10_000;
+/// Most frequencies of one receptance.
+pub const MAX_RECEPTANCE_POINTS: usize = 100_000;
+/// Most frequencies a pad material is sampled at.
+pub const MAX_MATERIAL_POINTS: usize = 10_000;
 /// Most (points × modes) a modes sweep may tabulate.
 pub const MAX_MODE_SWEEP_CELLS: usize = 200_000;

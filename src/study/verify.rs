@@ -24,7 +24,7 @@ use crate::dynamics::{Control, Methods, RunOptions, RunResult, Scheme, run_scena
 use crate::error::{Error, Result};
 use crate::modal::ModalBasis;
 use crate::model::preset::load_preset;
-use crate::model::{Boundary, Scenario};
+use crate::model::{Boundary, Foundation, FoundationLaw, Scenario};
 
 /// Where each check's reference comes from.
 mod source {
@@ -188,8 +188,7 @@ const WINKLER_K0: f64 = 5_192_815.57;
 /// undamped, at `speed`.
 fn moving_force(k0: f64, speed: f64) -> Result<Scenario> {
     let mut s = load_preset("moving-force")?;
-    s.foundation.maxwell.clear();
-    s.foundation.equilibrium_modulus = k0;
+    s.foundation = Foundation::winkler(k0);
     s.beam.damping_ratio = 0.0;
     s.transit.speed = speed;
     s.analysis.tail = 0.0;
@@ -237,7 +236,7 @@ fn fryba_midspan(s: &Scenario, terms: usize, t: f64) -> f64 {
         .step_by(2) // sin(iπ/2) = 0 for even i
         .map(|i| {
             let n = i as f64 * PI / l;
-            let w = ((ej * n.powi(4) + s.foundation.equilibrium_modulus) / rho_a).sqrt();
+            let w = ((ej * n.powi(4) + s.foundation.equilibrium_modulus()) / rho_a).sqrt();
             let big = n * c;
             let q = p * a / (w * w - big * big) * ((big * t).sin() - big / w * (w * t).sin());
             a * (0.5 * i as f64 * PI).sin() * q
@@ -255,7 +254,7 @@ fn static_midspan(s: &Scenario, terms: usize) -> f64 {
         .step_by(2)
         .map(|i| {
             let n = i as f64 * PI / l;
-            2.0 * p / (l * (ej * n.powi(4) + s.foundation.equilibrium_modulus))
+            2.0 * p / (l * (ej * n.powi(4) + s.foundation.equilibrium_modulus()))
         })
         .sum()
 }
@@ -293,7 +292,7 @@ fn fryba(k0_over_bending: Option<f64>, alpha: f64, name: &str) -> Result<Check> 
     let rho_a = s.beam.mass_per_length();
     let l = s.beam.length;
     let k0 = k0_over_bending.map_or(0.0, |r| r * s.beam.flexural_stiffness() * (PI / l).powi(4));
-    s.foundation.equilibrium_modulus = k0;
+    s.foundation = Foundation::winkler(k0);
     let w1 = ((s.beam.flexural_stiffness() * (PI / l).powi(4) + k0) / rho_a).sqrt();
     s.transit.speed = alpha * w1 * l / PI;
     s.analysis.modes = 24;
@@ -320,7 +319,7 @@ fn fryba(k0_over_bending: Option<f64>, alpha: f64, name: &str) -> Result<Check> 
 /// 1/sqrt(1 − α²) − 1 ≈ 1e-3.
 fn hetenyi() -> Result<Check> {
     let s = winkler_span(20.0, 30.0, 0.01, 60)?;
-    let k0 = s.foundation.equilibrium_modulus;
+    let k0 = s.foundation.equilibrium_modulus();
     let beta = (k0 / (4.0 * s.beam.flexural_stiffness())).powf(0.25);
     let p = weight(&s);
     let reference = p * beta / (2.0 * k0);

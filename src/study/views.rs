@@ -169,7 +169,7 @@ fn around(s: &Scenario, study: &ModalStudy, current: f64) -> Result<([Panel; 3],
 pub fn frequencies(scenario: &Scenario) -> Result<FrequenciesData> {
     let pi = PiGroups::of(scenario);
     let ([omega, mse_omega, _], at) = around(scenario, &AGAINST_PI1, pi.pi1)?;
-    let pi9_sweeps = if scenario.foundation.maxwell.is_empty() {
+    let pi9_sweeps = if scenario.foundation.internal_form().branches.is_empty() {
         Err("Π9 = τ1/T0 needs a Maxwell branch: this foundation is purely elastic".to_string())
     } else {
         let ([_, mse9, zeta9], at9) = around(scenario, &AGAINST_PI9, pi.pi9)?;
@@ -562,7 +562,7 @@ pub fn foundation(scenario: &Scenario) -> Result<FoundationData> {
     let two_pi = 2.0 * std::f64::consts::PI;
     let storage = grid(160)
         .into_iter()
-        .map(|f| (f, law.storage_modulus(two_pi * f)))
+        .map(|f| (f, law.complex_modulus(two_pi * f).0))
         .collect();
     let loss_factor = grid(160)
         .into_iter()
@@ -585,7 +585,7 @@ pub fn foundation(scenario: &Scenario) -> Result<FoundationData> {
         .collect();
     let mse_storage = mse
         .iter()
-        .map(|&w| (w / two_pi, law.storage_modulus(w)))
+        .map(|&w| (w / two_pi, law.complex_modulus(w).0))
         .collect();
     let mse_loss_factor = mse
         .iter()
