@@ -978,7 +978,9 @@ fn each_vehicle_counts_its_contacts() {
         ("bogie", vec![2]),
         ("car", vec![4]),
     ] {
-        let run = json(&["run", "--preset", preset, "--method", "exact", "--format", "json"]);
+        let run = json(&[
+            "run", "--preset", preset, "--method", "exact", "--format", "json",
+        ]);
         let counts: Vec<u64> = run["vehicles"]
             .as_array()
             .expect("vehicles")
@@ -987,6 +989,11 @@ fn each_vehicle_counts_its_contacts() {
             .collect();
         assert_eq!(counts, kinds, "{preset}");
     }
-    let text = ok(&["run", "--preset", "bogie", "--method", "exact", "--format", "text"]);
-    assert!(text.contains("vehicles[0] (bogie): body acceleration"), "{text}");
+    let text = ok(&[
+        "run", "--preset", "bogie", "--method", "exact", "--format", "text",
+    ]);
+    assert!(
+        text.contains("vehicles[0] (bogie): body acceleration"),
+        "{text}"
+    );
 }

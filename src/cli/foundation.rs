@@ -10,8 +10,8 @@ use serde_json::json;
 use super::args::{FitArgs, FitFormat, FoundationAction, FoundationArgs, MaterialArgs};
 use crate::error::{Error, Result};
 use crate::model::fit::{Fit, GRID_REACH, fit_law, refine};
-use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
 use crate::model::limits::MAX_MATERIAL_POINTS;
+use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
 use crate::model::pad::{PadMaterial, materials};
 use crate::report;
 

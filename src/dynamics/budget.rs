@@ -7,8 +7,8 @@ use super::grid::{TimeGrid, rule_step};
 use super::run::{RunOptions, Scheme};
 use crate::error::{Error, Limit, Result};
 use crate::modal::{ModalBasis, frequency_of_mode};
-use crate::model::{FoundationLaw, Scenario};
 use crate::model::limits::MAX_REFERENCE_MODES;
+use crate::model::{FoundationLaw, Scenario};
 
 fn refuse(scenario: &Scenario, dt: f64, needed: String, max_steps: usize) -> Error {
     Error::Budget {
@@ -132,7 +132,8 @@ pub fn work_steps(scenario: &Scenario, scheme: Scheme, steps: usize) -> f64 {
         .iter()
         .map(|p| p.spec.model().dynamics(gravity).len())
         .sum();
-    let n = 2 * vehicle_dofs + (2 + scenario.foundation.internal_form().branches.len()) * scenario.analysis.modes;
+    let n = 2 * vehicle_dofs
+        + (2 + scenario.foundation.internal_form().branches.len()) * scenario.analysis.modes;
     let size = n as f64 / 38.0;
     match scheme {
         Scheme::Fast => 1.5 * steps as f64 * size.max(1.0),

@@ -35,9 +35,10 @@ pub use budget::{check_scheme_size, check_work, plan_grid, plan_grid_with, work_
 pub use convergence::{Convergence, MethodConvergence, PeakErrors};
 pub use grid::{Segment, TimeGrid, rule_step};
 pub use model::{
-    BranchRate, ContactModel, DynamicModel, Method, ModeParameters, Spring, VehicleSystem,
+    BranchRate, ContactModel, DynamicModel, Method, ModeParameters, SPAN_POINTS, Spring,
+    VehicleSystem,
 };
-pub use response::{History, Peaks, SPAN_POINTS};
+pub use response::{History, Peaks};
 pub use run::{Control, RunOptions, RunResult, Scheme, simulate};
 pub use simd::{KernelPath, kernel_path};
 pub use solve::run_scenario;

@@ -263,6 +263,9 @@ pub struct DynamicModel {
     pub span_table: DMatrix<f64>,
 }
 
+/// Points along the span where the beam's displacement peak is sought.
+pub const SPAN_POINTS: usize = 201;
+
 /// φ_i at `points` equally spaced points of the span (point × mode).
 fn span_table(basis: &ModalBasis, points: usize) -> DMatrix<f64> {
     let m = basis.len();
@@ -342,7 +345,7 @@ impl DynamicModel {
             .collect();
         Ok(DynamicModel {
             method,
-            span_table: span_table(&basis, super::response::SPAN_POINTS),
+            span_table: span_table(&basis, SPAN_POINTS),
             basis,
             modes,
             branches,

@@ -10,9 +10,6 @@ use super::stepper::Sample;
 use super::vehicle_peaks::{ForceRange, VehiclePeaks};
 use crate::error::{Error, Result};
 
-/// Points along the span where the beam's displacement peak is sought.
-pub const SPAN_POINTS: usize = 201;
-
 /// A displacement beyond this many spans, or an acceleration beyond this many
 /// g, is taken as a numerical explosion, not physics.
 const EXPLOSION_SPANS: f64 = 100.0;
@@ -22,7 +19,7 @@ const EXPLOSION_G: f64 = 1e6;
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Peaks {
     /// max |u(x_j, t)| over t (refined between samples) and the
-    /// [`SPAN_POINTS`] points x_j = j L/200, m.
+    /// [`SPAN_POINTS`](super::SPAN_POINTS) points x_j = j L/200, m.
     pub beam_displacement_peak: f64,
     /// max |u(x_k(t), t)| over t while in contact, over all vehicles, m.
     pub contact_displacement_peak: f64,

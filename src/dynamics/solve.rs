@@ -195,7 +195,12 @@ fn per_vehicle(scenario: &Scenario, out: &mut ScenarioRun) {
             name: fields::vehicle_name(scenario, k),
             kind: p.spec.kind_name().to_string(),
             offset: p.offset,
-            contacts: p.spec.model().dynamics(scenario.analysis.gravity).contacts.len(),
+            contacts: p
+                .spec
+                .model()
+                .dynamics(scenario.analysis.gravity)
+                .contacts
+                .len(),
             exact: pick(&out.exact, k),
             mse: pick(&out.mse, k),
         })

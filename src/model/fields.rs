@@ -6,7 +6,7 @@
 
 use super::analysis::DEFAULT_MODES;
 use super::foundation::MaxwellBranch;
-use super::irregularity::IrregularityKind;
+use super::irregularity::{IrregularityKind, ProfileError};
 use super::limits::{MAX_BRANCHES, MAX_MODES, MAX_SPEED, MAX_VEHICLES};
 use super::psd::Spectrum;
 use super::scenario::{Boundary, Scenario, TrailingVehicle, Vehicle, VehicleKind};
@@ -498,6 +498,13 @@ macro_rules! choice {
 }
 
 use Allowed::{NonNegative, Positive, Ratio, WideRatio};
+
+impl From<ProfileError> for Error {
+    /// The refusal names the profile file's field.
+    fn from(e: ProfileError) -> Error {
+        Error::invalid(IRREGULARITY_FILE.path, &e.file, e.expected)
+    }
+}
 
 field!(BEAM_DENSITY: "beam.density", "beam", "ρ_b", "density", "kg/m³", "", Positive, None, None, None, real!(|s, _k| s.beam.density));
 field!(BEAM_YOUNGS_MODULUS: "beam.youngs_modulus", "beam", "E_b", "Young's modulus", "Pa", "", Positive, None, None, None, real!(|s, _k| s.beam.youngs_modulus));

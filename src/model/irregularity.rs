@@ -16,8 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::named::named_options;
 
-use super::psd::{Spectrum, draw};
-use crate::error::{Error, Result};
+use super::psd::{Band, Spectrum, draw};
 
 /// The kinds of irregularity.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -118,13 +117,21 @@ pub enum Surface {
     },
 }
 
-/// The file field's path, for errors.
-const FILE_FIELD: &str = super::fields::IRREGULARITY_FILE.path;
+/// A profile file that cannot be read, or is not a profile: the file and
+/// what was expected of it. It becomes an [`Error`](crate::error::Error) naming the file's
+/// field (the field table does that, `model/fields.rs`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProfileError {
+    /// The file as given.
+    pub file: String,
+    /// What it must be, and why it is not.
+    pub expected: String,
+}
 
 impl Surface {
     /// The surface of `[track.irregularity]` over x ∈ `stretch` (reads a
     /// profile's file; draws a spectrum's profile over the stretch).
-    pub fn of(track: &Track, stretch: (f64, f64)) -> Result<Surface> {
+    pub fn of(track: &Track, stretch: (f64, f64)) -> Result<Surface, ProfileError> {
         let irr = &track.irregularity;
         Ok(match irr.kind {
             IrregularityKind::None => Surface::Smooth,
@@ -133,24 +140,27 @@ impl Surface {
                 wavenumber: 2.0 * std::f64::consts::PI / irr.wavelength,
             },
             IrregularityKind::Profile => {
-                let text = std::fs::read_to_string(&irr.file).map_err(|e| {
-                    Error::invalid(
-                        FILE_FIELD,
-                        &irr.file,
-                        format!("a readable CSV file of x_m,r_m rows ({e})"),
-                    )
-                })?;
+                let refused = |expected: String| ProfileError {
+                    file: irr.file.clone(),
+                    expected,
+                };
+                let text = std::fs::read_to_string(&irr.file)
+                    .map_err(|e| refused(format!("a readable CSV file of x_m,r_m rows ({e})")))?;
                 let (x, r) = parse_profile(&text).map_err(|why| {
-                    Error::invalid(
-                        FILE_FIELD,
-                        &irr.file,
-                        format!("a CSV of x_m,r_m rows, x increasing, at least 2 ({why})"),
-                    )
+                    refused(format!(
+                        "a CSV of x_m,r_m rows, x increasing, at least 2 ({why})"
+                    ))
                 })?;
                 Surface::spline(x, r)
             }
             IrregularityKind::Psd => {
-                let (x, r) = draw(irr, stretch);
+                let band = Band {
+                    spectrum: irr.spectrum,
+                    seed: irr.seed,
+                    min_wavelength: irr.min_wavelength,
+                    max_wavelength: irr.max_wavelength,
+                };
+                let (x, r) = draw(&band, stretch);
                 Surface::spline(x, r)
             }
         })

@@ -18,8 +18,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::named::named_options;
 
-use super::irregularity::Irregularity;
-
 /// Harmonics summed.
 pub const HARMONICS: usize = 1000;
 
@@ -59,8 +57,22 @@ pub fn splitmix64(state: &mut u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// What a drawn profile is drawn from: a spectrum over a band of
+/// wavelengths, and the seed of its phases.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// The spectrum.
+    pub spectrum: Spectrum,
+    /// The seed of the random phases.
+    pub seed: u64,
+    /// λ_min, m.
+    pub min_wavelength: f64,
+    /// λ_max, m.
+    pub max_wavelength: f64,
+}
+
 /// The harmonics (Ω_k, amplitude, phase) of a spectrum's profile.
-pub fn harmonics(irr: &Irregularity) -> Vec<(f64, f64, f64)> {
+pub fn harmonics(irr: &Band) -> Vec<(f64, f64, f64)> {
     let two_pi = 2.0 * std::f64::consts::PI;
     let (lo, hi) = (two_pi / irr.max_wavelength, two_pi / irr.min_wavelength);
     let d = (hi - lo) / HARMONICS as f64;
@@ -77,7 +89,7 @@ pub fn harmonics(irr: &Irregularity) -> Vec<(f64, f64, f64)> {
 }
 
 /// Samples (x, r) every λ_min/20 over `stretch` (and one λ_min beyond each end).
-pub fn draw(irr: &Irregularity, (from, to): (f64, f64)) -> (Vec<f64>, Vec<f64>) {
+pub fn draw(irr: &Band, (from, to): (f64, f64)) -> (Vec<f64>, Vec<f64>) {
     let waves = harmonics(irr);
     let h = irr.min_wavelength / 20.0;
     let start = from - irr.min_wavelength;
@@ -115,14 +127,12 @@ mod tests {
         );
     }
 
-    fn band(seed: u64) -> Irregularity {
-        Irregularity {
-            kind: super::super::irregularity::IrregularityKind::Psd,
+    fn band(seed: u64) -> Band {
+        Band {
             spectrum: Spectrum::GermanHigh,
             seed,
             min_wavelength: 1.0,
             max_wavelength: 30.0,
-            ..Irregularity::default()
         }
     }
 

@@ -91,7 +91,9 @@ impl Scenario {
         }
         let irr = &self.track.irregularity;
         match irr.kind {
-            IrregularityKind::Profile => Surface::of(&self.track, (0.0, 0.0)).map(|_| ()),
+            IrregularityKind::Profile => Surface::of(&self.track, (0.0, 0.0))
+                .map(|_| ())
+                .map_err(Error::from),
             IrregularityKind::Psd if irr.min_wavelength >= irr.max_wavelength => {
                 Err(Error::invalid(
                     fields::IRREGULARITY_MIN_WAVELENGTH.path,

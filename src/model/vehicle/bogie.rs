@@ -6,7 +6,8 @@
 //!   M z̈ = M g − F_front − F_rear,   J θ̈ = −(a/2) (F_front − F_rear),
 //! F = k (y − u − r) + c (ẏ − u̇ − ṙ) at each axle without wheels.
 
-use super::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, Wheels, check_stands};
+use super::dynamics::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, check_stands};
+use super::wheel::Wheels;
 
 /// A two-axle bogie.
 #[derive(Debug, Clone, Copy, PartialEq)]

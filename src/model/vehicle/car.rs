@@ -8,8 +8,9 @@
 //! the usual ten-DOF vertical car. Its contacts, front first, are at
 //! 0, a, l, l + a behind the front axle.
 
+use super::bogie::Bogie;
 use super::bogie::bounce_and_pitch;
-use super::{Bogie, VehicleDynamics, VehicleModel, check_stands};
+use super::dynamics::{VehicleDynamics, VehicleModel, check_stands};
 
 /// A car body on two identical bogies.
 #[derive(Debug, Clone, Copy, PartialEq)]

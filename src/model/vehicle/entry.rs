@@ -4,26 +4,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::named::named_options;
-
-use super::{Bogie, Car, Force, Oscillator, VehicleSpec, Wheels};
-
-/// The vehicle models of the `[[vehicles]]` table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ModelKind {
-    /// A constant force m g.
-    Force,
-    /// The paper's spring-mass-dashpot oscillator.
-    #[default]
-    Oscillator,
-    /// A two-axle bogie frame (bounce, pitch).
-    Bogie,
-    /// A car body on two bogies.
-    Car,
-}
-
-named_options!(ModelKind { Force => "force", Oscillator => "oscillator", Bogie => "bogie", Car => "car" });
+use super::bogie::Bogie;
+use super::car::Car;
+use super::force::Force;
+use super::kind::{ModelKind, VehicleSpec};
+use super::oscillator::Oscillator;
+use super::wheel::Wheels;
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0

@@ -2,7 +2,7 @@
 //! dynamics of its own (Frýba, *Vibration of solids and structures under
 //! moving loads*, ch. 1).
 
-use super::{Contact, Coupling, VehicleDynamics, VehicleModel};
+use super::dynamics::{Contact, Coupling, VehicleDynamics, VehicleModel};
 
 /// A moving force of weight m g.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -3,7 +3,8 @@
 //! m ẅ + c (ẇ − u̇ − ṙ) + k (w − u − r) = m g (r the irregularity),
 //! optionally with an unsprung wheel under the spring (`wheel.rs`).
 
-use super::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, Wheels, check_stands};
+use super::dynamics::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, check_stands};
+use super::wheel::Wheels;
 
 /// A single-degree-of-freedom spring-mass-dashpot vehicle.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,7 +6,7 @@
 //! so m_w ẅ = m_w g + k (aᵀy − w) + c (aᵀẏ − ẇ) − F. The model is linear:
 //! F < 0 would be a wheel lifting off, which it does not model.
 
-use super::{Contact, Coupling, Dof, VehicleDynamics};
+use super::dynamics::{Contact, Coupling, Dof, VehicleDynamics};
 
 /// The name of a wheel's DOF.
 pub const WHEEL: &str = "wheel";
