@@ -1,7 +1,8 @@
 //! The shape docs/ARCHITECTURE.md promises, checked on the source text:
-//! layers import only downward, the library never names a command-line flag,
-//! the code cites only documents inside the repository, and every field path
-//! is spelled in one file (the field table).
+//! layers import only downward and no files import each other round a cycle,
+//! the library never names a command-line flag, the code cites only
+//! documents inside the repository, and every field path is spelled in one
+//! file (the field table).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -198,8 +199,11 @@ fn every_field_path_is_spelled_in_the_field_table_only() {
             let rest = &text[i + 1..];
             let (_, after) = rest.split_once(": \"")?;
             let path = after.split('"').next()?;
-            (path.contains('.') && !path.contains(' ')).then(|| path.replace("[]", "[0]"))
+            (path.contains('.') && !path.contains(' ')).then(|| path.to_string())
         })
+        // Each as the table spells it (`vehicles[].mass`) and as a message
+        // would (`vehicles[0].mass`).
+        .flat_map(|p| [p.replace("[]", "[0]"), p])
         .collect();
     assert!(paths.len() >= 20, "the table's paths: {paths:?}");
     let mut bad = Vec::new();
@@ -219,4 +223,188 @@ fn every_field_path_is_spelled_in_the_field_table_only() {
         "field paths spelled outside the table:\n{}",
         bad.join("\n")
     );
+}
+
+/// A file's module path below src/ (`["model", "vehicle", "kind"]`; a
+/// `mod.rs` is its folder's module, lib.rs the root).
+fn module_of(path: &Path) -> Vec<String> {
+    let rel = path.strip_prefix(src()).unwrap().with_extension("");
+    let mut segs: Vec<String> = rel
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    if matches!(
+        segs.last().map(String::as_str),
+        Some("mod" | "lib" | "main")
+    ) {
+        segs.pop();
+    }
+    segs
+}
+
+/// A use tree (`a::{b, c::{d, e}}`) as its paths.
+fn use_paths(tree: &str) -> Vec<String> {
+    let tree = tree.trim();
+    let Some(open) = tree.find('{').filter(|_| tree.ends_with('}')) else {
+        return vec![tree.to_string()];
+    };
+    let (prefix, inner) = (&tree[..open], &tree[open + 1..tree.len() - 1]);
+    let (mut parts, mut depth, mut cur) = (Vec::new(), 0, String::new());
+    for c in inner.chars() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            ',' if depth == 0 => {
+                parts.push(std::mem::take(&mut cur));
+                continue;
+            }
+            _ => {}
+        }
+        cur.push(c);
+    }
+    parts.push(cur);
+    parts
+        .iter()
+        .filter(|p| !p.trim().is_empty())
+        .flat_map(|p| use_paths(p))
+        .map(|p| format!("{prefix}{p}"))
+        .collect()
+}
+
+/// The code of a file that imports: before its test module, no comments.
+fn code_of(text: &str) -> String {
+    let text = text.split("#[cfg(test)]").next().unwrap_or("");
+    text.lines()
+        .map(|l| l.split("//").next().unwrap_or(""))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Every module path a file's code names: its `use` trees and the
+/// `crate::…` / `super::…` paths written inline.
+fn named_paths(code: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut at = 0;
+    for line in code.split_inclusive('\n') {
+        let t = line.trim_start();
+        let t = t
+            .strip_prefix("pub(crate) ")
+            .or(t.strip_prefix("pub "))
+            .unwrap_or(t);
+        if let Some(rest) = t.strip_prefix("use ") {
+            let from = at + (line.len() - rest.len());
+            if let Some(end) = code[from..].find(';') {
+                out.extend(use_paths(&code[from..from + end]));
+            }
+        }
+        at += line.len();
+    }
+    for start in ["crate::", "super::"] {
+        for (i, _) in code.match_indices(start) {
+            // Only where a path starts (not `super::super::`'s second half).
+            let before = code[..i].chars().last().unwrap_or(' ');
+            if before == ':' || before.is_ascii_alphanumeric() || before == '_' {
+                continue;
+            }
+            let path: String = code[i..]
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == ':')
+                .collect();
+            out.push(path);
+        }
+    }
+    out
+}
+
+/// The file a path written in module `at` leads to: the deepest module of
+/// the path that is a file of src/.
+fn target_of(at: &[String], path: &str, modules: &[Vec<String>]) -> Option<Vec<String>> {
+    let segs: Vec<&str> = path
+        .split("::")
+        .map(|s| s.split(" as ").next().unwrap_or("").trim())
+        .filter(|s| !s.is_empty())
+        .collect();
+    let (mut base, rest): (Vec<String>, &[&str]) = match segs.first()? {
+        &"crate" | &"$crate" => (Vec::new(), &segs[1..]),
+        &"super" => {
+            let ups = segs.iter().take_while(|s| **s == "super").count();
+            (at[..at.len().checked_sub(ups)?].to_vec(), &segs[ups..])
+        }
+        &"self" => (at.to_vec(), &segs[1..]),
+        first => {
+            let mut child = at.to_vec();
+            child.push(first.to_string());
+            if !modules.contains(&child) {
+                return None;
+            }
+            (at.to_vec(), &segs[..])
+        }
+    };
+    let mut deepest = base.clone();
+    for s in rest {
+        base.push(s.to_string());
+        if modules.contains(&base) {
+            deepest = base.clone();
+        }
+    }
+    Some(deepest)
+}
+
+/// No two files import each other, directly or round a loop: every file's
+/// `use` and inline paths, resolved to the file they name (a `mod.rs` that
+/// re-exports counts as importing what it re-exports), form a graph
+/// without cycles (test modules aside).
+#[test]
+fn no_file_imports_round_a_cycle() {
+    let files = rust_files(&src());
+    let modules: Vec<Vec<String>> = files.iter().map(|f| module_of(f)).collect();
+    let edges: Vec<Vec<usize>> = files
+        .iter()
+        .zip(&modules)
+        .map(|(f, at)| {
+            let code = code_of(&fs::read_to_string(f).unwrap());
+            let mut to: Vec<usize> = named_paths(&code)
+                .iter()
+                .filter_map(|p| target_of(at, p, &modules))
+                .filter_map(|t| modules.iter().position(|m| *m == t))
+                .filter(|&k| modules[k] != *at)
+                .collect();
+            to.sort_unstable();
+            to.dedup();
+            to
+        })
+        .collect();
+    // Depth-first search with colours: grey on the stack, black done.
+    fn visit(
+        v: usize,
+        edges: &[Vec<usize>],
+        colour: &mut [u8],
+        stack: &mut Vec<usize>,
+    ) -> Option<Vec<usize>> {
+        colour[v] = 1;
+        stack.push(v);
+        for &w in &edges[v] {
+            if colour[w] == 1 {
+                let from = stack.iter().position(|&s| s == w).unwrap();
+                return Some(stack[from..].to_vec());
+            }
+            if colour[w] == 0
+                && let Some(c) = visit(w, edges, colour, stack)
+            {
+                return Some(c);
+            }
+        }
+        stack.pop();
+        colour[v] = 2;
+        None
+    }
+    let mut colour = vec![0u8; files.len()];
+    for v in 0..files.len() {
+        if colour[v] == 0
+            && let Some(cycle) = visit(v, &edges, &mut colour, &mut Vec::new())
+        {
+            let names: Vec<String> = cycle.iter().map(|&k| modules[k].join("/")).collect();
+            panic!("files importing round a cycle: {}", names.join(" → "));
+        }
+    }
 }

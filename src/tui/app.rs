@@ -5,14 +5,15 @@
 
 use crate::model::preset::load_preset;
 
-use super::TuiOptions;
 use super::action::Focus;
 use super::demo::Demo;
 use super::editor::Editor;
 use super::lane::{AppReport, CANCELLING, LaneStatus};
+use super::options::TuiOptions;
 use super::quick::QuickEdit;
 use super::session::Session;
-use super::tab::{self, Tab};
+use super::tab::Tab;
+use super::tabs;
 use super::theme::Theme;
 
 /// One entry of the preset picker.
@@ -104,7 +105,7 @@ impl App {
         };
         let mut app = App {
             session: Session::new(theme, scenario, &options.preset),
-            tabs: tab::all(),
+            tabs: tabs::all(),
             active: 0,
             popup: None,
             demo: None,

@@ -8,9 +8,6 @@ use std::time::Duration;
 
 use ratatui::text::{Line, Span};
 
-use super::app::App;
-use super::lane::LaneStatus;
-use super::session::LoadedPreset;
 use super::theme::{Theme, Tone};
 use super::ui::text;
 
@@ -86,65 +83,6 @@ pub struct Demo {
     pub shown: Duration,
 }
 
-impl App {
-    /// Start the tour at its first stop.
-    pub fn start_demo(&mut self) {
-        self.demo = Some(Demo {
-            at: 0,
-            shown: Duration::ZERO,
-        });
-        self.go_to_stop(0);
-    }
-
-    /// End the tour: the controls are the user's.
-    pub fn stop_demo(&mut self) {
-        self.demo = None;
-        self.session
-            .info("demo stopped: the controls are yours (? lists every key)");
-    }
-
-    fn go_to_stop(&mut self, at: usize) {
-        let stop = TOUR[at % TOUR.len()];
-        if self.session.preset.name != stop.preset {
-            match crate::model::preset::load_preset(stop.preset) {
-                Ok(scenario) => {
-                    self.session.preset = LoadedPreset {
-                        source: stop.preset.into(),
-                        name: stop.preset.into(),
-                        original: scenario.clone(),
-                    };
-                    self.session.set_scenario(scenario);
-                }
-                Err(e) => self.session.error(format!("demo: {e}")),
-            }
-        }
-        if let Some(i) = self.tab_named(stop.tab) {
-            self.active = i;
-        }
-    }
-
-    /// The demo's clock: a stop's time counts once its results are shown;
-    /// a tick of [`DWELL`] or more (a script's `<tick>`) moves on at once.
-    pub fn demo_tick(&mut self, elapsed: Duration) {
-        let Some(mut demo) = self.demo else { return };
-        let working = self
-            .tab()
-            .lane()
-            .is_some_and(|l| *l.status() == LaneStatus::Working || l.awaiting());
-        if !working {
-            demo.shown += elapsed;
-        }
-        if elapsed >= DWELL || demo.shown >= DWELL {
-            demo = Demo {
-                at: (demo.at + 1) % TOUR.len(),
-                shown: Duration::ZERO,
-            };
-            self.go_to_stop(demo.at);
-        }
-        self.demo = Some(demo);
-    }
-}
-
 /// The footer during the tour: the stop, its caption, how to take over.
 pub fn caption(demo: &Demo, t: &Theme, width: usize) -> Line<'static> {
     let stop = TOUR[demo.at % TOUR.len()];
@@ -187,7 +125,7 @@ mod tests {
 
     #[test]
     fn every_stop_names_a_preset_and_a_tab_that_exist() {
-        let tabs: Vec<&str> = crate::tui::tab::all().iter().map(|t| t.title()).collect();
+        let tabs: Vec<&str> = crate::tui::tabs::all().iter().map(|t| t.title()).collect();
         for stop in TOUR {
             assert!(
                 crate::model::preset::load_preset(stop.preset).is_ok(),

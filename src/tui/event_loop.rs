@@ -67,7 +67,7 @@ where
             take_reports(app, worker);
         }
         sync(app, worker);
-        terminal.draw(|frame| ui::draw(frame, app))?;
+        terminal.draw(|frame| ui::frame::draw(frame, app))?;
         if app.quit {
             return Ok(());
         }

@@ -7,8 +7,8 @@ use ratatui::buffer::Buffer;
 
 use super::app::App;
 use super::event_loop::{self, Input, Source};
+use super::options::{HeadlessRun, TuiOptions};
 use super::script::{self, Step};
-use super::{HeadlessRun, TuiOptions};
 
 /// Inputs from a parsed script, then the end.
 struct Script {

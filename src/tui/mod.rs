@@ -20,7 +20,9 @@ mod format;
 mod headless;
 mod hints;
 mod jobs;
+mod keys;
 mod lane;
+mod options;
 mod presets;
 mod quick;
 mod script;
@@ -29,33 +31,13 @@ mod tab;
 mod tabs;
 mod terminal;
 mod theme;
+mod tour;
 mod ui;
 mod update;
 mod worker;
 
+pub use options::{HeadlessRun, TuiOptions};
 pub use terminal::PANIC_KEY_VAR;
-
-/// How the TUI is opened.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TuiOptions {
-    /// Preset name or path to open.
-    pub preset: String,
-    /// Pure-ASCII markers and borders.
-    pub ascii: bool,
-    /// No colours (NO_COLOR set or asked for).
-    pub no_color: bool,
-    /// Start the demo tour.
-    pub demo: bool,
-}
-
-/// What a scripted run ended with.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct HeadlessRun {
-    /// The last frame as text.
-    pub frame: String,
-    /// The steps of the script taken when the app quit (None: it did not).
-    pub quit_after: Option<usize>,
-}
 
 /// Open the TUI on the real terminal until the user quits.
 ///

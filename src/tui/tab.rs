@@ -1,6 +1,6 @@
 //! A tab as a component: its view state, the job it asks of the worker, its
 //! keys (which make its help lines and hint line) and its draw. The app holds
-//! a list of them ([`all`]); the digit keys, the tab bar and "1-N tabs" come
+//! a list of them (`tabs::all`); the digit keys, the tab bar and "1-N tabs" come
 //! from that list, so a new tab is one file in `tabs/` plus one line there.
 
 use ratatui::Frame;
@@ -9,36 +9,8 @@ use ratatui::layout::Rect;
 use super::action::Action;
 use super::lane::{AppJob, Lane};
 use super::session::Session;
-use super::tabs;
 
-/// One key of a tab: what the help says, and the short form on the hint line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct KeyHelp {
-    /// The keys ("←/→", "space").
-    pub keys: &'static str,
-    /// What they do, for the help.
-    pub what: &'static str,
-    /// The hint line's words ("scrub"), if shown there.
-    pub hint: Option<&'static str>,
-}
-
-/// Shorthand for a [`KeyHelp`] with a hint.
-pub const fn key(keys: &'static str, what: &'static str, hint: &'static str) -> KeyHelp {
-    KeyHelp {
-        keys,
-        what,
-        hint: Some(hint),
-    }
-}
-
-/// Shorthand for a [`KeyHelp`] only in the help.
-pub const fn help_only(keys: &'static str, what: &'static str) -> KeyHelp {
-    KeyHelp {
-        keys,
-        what,
-        hint: None,
-    }
-}
+pub use super::keys::{KeyHelp, help_only, key};
 
 /// One tab.
 pub trait Tab {
@@ -111,7 +83,7 @@ macro_rules! tab_lane {
             $title
         }
 
-        fn keys(&self) -> &'static [$crate::tui::tab::KeyHelp] {
+        fn keys(&self) -> &'static [$crate::tui::keys::KeyHelp] {
             &$keys
         }
 
@@ -153,15 +125,3 @@ macro_rules! status_legend_charts_draw {
     };
 }
 pub(crate) use status_legend_charts_draw;
-
-/// Every tab, in order (the digit keys are their positions).
-pub fn all() -> Vec<Box<dyn Tab>> {
-    vec![
-        Box::new(tabs::parameters::Parameters::default()),
-        Box::new(tabs::modes::Modes::default()),
-        Box::new(tabs::frequencies::Frequencies::default()),
-        Box::new(tabs::response::Response::default()),
-        Box::new(tabs::peaks::Peaks::default()),
-        Box::new(tabs::foundation::Foundation::default()),
-    ]
-}

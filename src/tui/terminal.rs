@@ -7,9 +7,9 @@ use std::time::{Duration, Instant};
 
 use ratatui::crossterm::event::{self, Event};
 
-use super::TuiOptions;
 use super::app::App;
 use super::event_loop::{self, Input, Source};
+use super::options::TuiOptions;
 
 /// The animation's frame time.
 const TICK: Duration = Duration::from_millis(80);

@@ -7,6 +7,20 @@ pub mod parameters;
 pub mod peaks;
 pub mod response;
 
+use super::tab::Tab;
+
+/// Every tab, in order (the digit keys are their positions).
+pub fn all() -> Vec<Box<dyn Tab>> {
+    vec![
+        Box::new(parameters::Parameters::default()),
+        Box::new(modes::Modes::default()),
+        Box::new(frequencies::Frequencies::default()),
+        Box::new(response::Response::default()),
+        Box::new(peaks::Peaks::default()),
+        Box::new(foundation::Foundation::default()),
+    ]
+}
+
 /// What the tabs' draw tests share: a session, a frame drawn from a tab on
 /// hand-built data, and its text.
 #[cfg(test)]

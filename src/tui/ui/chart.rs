@@ -415,7 +415,7 @@ fn title_line(plot: &Plot, theme: &Theme, width: u16) -> Line<'static> {
         .iter()
         .map(|p| vec![theme.span(p, Tone::Accent)])
         .collect();
-    super::title(theme, items, width)
+    super::text::title(theme, items, width)
 }
 
 /// Under ASCII glyphs a curve drawn later hides an earlier one in every

@@ -1,166 +1,30 @@
-//! Drawing: a pure function of the app's state. The tab bar (from the list
-//! of tabs), the shown tab's body (its own draw), the failure panel, the
-//! footer (the notice wrapped whole, or the tab's hints as whole items, or
-//! the demo's caption) and any popup; "terminal too small" below 80×24;
-//! with `--ascii` every glyph left non-ASCII is replaced last.
+//! Drawing helpers the tabs share: status lines, legends, charts, tables,
+//! text that fits. The whole frame (a pure function of the app's state) is
+//! drawn by [`frame`], which only the event loop calls.
 
 pub mod chart;
+pub mod frame;
+mod input;
 mod popup;
 pub mod table;
 pub mod text;
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Clear, Paragraph, Wrap};
+use ratatui::widgets::Paragraph;
 
-use super::app::App;
-use super::hints;
 use super::lane::{LaneState, LaneStatus, Request};
 use super::session::Session;
 use super::theme::{Theme, Tone};
 use chart::Compare;
-pub use popup::input_line as popup_input;
+pub use input::input_line as popup_input;
 use text::Item;
 
 /// The smallest terminal the UI lays out in.
 pub const MIN_WIDTH: u16 = 80;
 /// The smallest terminal the UI lays out in.
 pub const MIN_HEIGHT: u16 = 24;
-/// Most lines a notice takes on the footer.
-const NOTICE_LINES: usize = 4;
-
-/// Draw the whole frame.
-pub fn draw(frame: &mut Frame, app: &App) {
-    let area = frame.area();
-    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
-        too_small(frame, area, app.theme());
-    } else {
-        let footer_lines = footer(app, area.width as usize);
-        let [header, body, footer] = Layout::vertical([
-            Constraint::Length(1),
-            Constraint::Min(0),
-            Constraint::Length(footer_lines.len() as u16),
-        ])
-        .areas(area);
-        tab_bar(frame, header, app);
-        app.tab().draw(frame, body, &app.session);
-        failure_panel(frame, body, app);
-        frame.render_widget(Paragraph::new(footer_lines), footer);
-        popup::draw(frame, area, app);
-    }
-    app.theme().finish(frame.buffer_mut());
-}
-
-fn too_small(frame: &mut Frame, area: Rect, theme: &Theme) {
-    let lines = vec![
-        Line::from(theme.span("terminal too small", Tone::Error)),
-        Line::from(theme.span(
-            &format!(
-                "railvib needs at least {MIN_WIDTH}×{MIN_HEIGHT}; this one is {}×{}",
-                area.width, area.height
-            ),
-            Tone::Normal,
-        )),
-        Line::from(theme.span("enlarge it, or press q to quit", Tone::Dim)),
-    ];
-    let top = area.height.saturating_sub(lines.len() as u16) / 2;
-    let rect = Rect {
-        y: area.y + top,
-        height: area.height - top,
-        ..area
-    };
-    frame.render_widget(
-        Paragraph::new(lines)
-            .wrap(Wrap { trim: true })
-            .alignment(ratatui::layout::Alignment::Center),
-        rect,
-    );
-}
-
-fn tab_bar(frame: &mut Frame, area: Rect, app: &App) {
-    let t = app.theme();
-    let mut spans = vec![t.span(" railvib ", Tone::Accent)];
-    for (i, tab) in app.tabs.iter().enumerate() {
-        spans.push(t.span(t.glyph("│", "|"), Tone::Dim));
-        let label = format!(" {} {} ", i + 1, tab.title());
-        if i == app.active {
-            spans.push(Span::styled(label, t.selected()));
-        } else {
-            spans.push(t.span(&label, Tone::Normal));
-        }
-    }
-    frame.render_widget(Paragraph::new(Line::from(spans)), area);
-}
-
-/// A key and what it does, as one hint item.
-fn hint(t: &Theme, keys: &str, what: &str) -> Item {
-    vec![
-        t.span(keys, Tone::Accent),
-        t.span(&format!(" {what}"), Tone::Dim),
-    ]
-}
-
-/// The footer: the demo's caption, or the notice wrapped whole, or the
-/// preset and the tab's hints (whole items, as many as fit).
-fn footer(app: &App, width: usize) -> Vec<Line<'static>> {
-    let t = app.theme();
-    let s = &app.session;
-    if let Some(demo) = &app.demo {
-        return vec![super::demo::caption(demo, t, width)];
-    }
-    let mut preset = vec![
-        t.span(" preset ", Tone::Dim),
-        t.span(&s.preset.name, Tone::Accent),
-    ];
-    if s.modified() {
-        preset.push(t.span(" (modified)", Tone::Stale));
-    }
-    if let Some(n) = &s.notice {
-        preset.push(t.span("  ", Tone::Dim));
-        preset.push(t.span(&n.text, if n.error { Tone::Error } else { Tone::Good }));
-        let mut lines = text::wrap(preset, width);
-        lines.truncate(NOTICE_LINES);
-        return lines;
-    }
-    let tab = app.tab();
-    let mut items = vec![preset, hint(t, "?", "help")];
-    items.extend(
-        tab.keys()
-            .iter()
-            .filter_map(|k| k.hint.map(|h| hint(t, k.keys, h))),
-    );
-    if let Some(key) = tab.stepped_key(s) {
-        items.push(hint(t, "+/-", &step_label(key)));
-    }
-    let n = app.tabs.len();
-    for (k, what) in [("e", "edit"), ("u", "undo"), ("1-", "tabs"), ("q", "quit")] {
-        let k = if k == "1-" {
-            format!("1-{n}")
-        } else {
-            k.to_string()
-        };
-        items.push(hint(t, &k, what));
-    }
-    vec![text::fit(items, Span::raw("  "), width, 1)]
-}
-
-/// A frame's title: whole items only, a space either side.
-pub fn title(theme: &Theme, items: Vec<Item>, frame_width: u16) -> Line<'static> {
-    let mut line = text::fit(
-        items,
-        Span::raw(" "),
-        frame_width.saturating_sub(4) as usize,
-        1,
-    );
-    if !line.spans.is_empty() {
-        line.spans.insert(0, Span::raw(" "));
-        line.spans.push(Span::raw(" "));
-    }
-    let _ = theme;
-    line
-}
-
 /// `area` as `N` one-line rows on top (status, legend) and the rest below.
 pub fn lines_then_rest<const N: usize>(area: Rect) -> ([Rect; N], Rect) {
     let top = (N as u16).min(area.height);
@@ -183,33 +47,6 @@ pub fn step_label(key: crate::model::Key) -> String {
         crate::model::Key::Pi(k) => format!("Π{k}"),
         crate::model::Key::Field(f) => f.field.label.to_string(),
     }
-}
-
-/// The shown tab's failed job, if any: its whole message in the TUI's words,
-/// wrapped, over the lower part of the body.
-fn failure_panel(frame: &mut Frame, body: Rect, app: &App) {
-    let Some(lane) = app.tab().lane() else { return };
-    let LaneStatus::Failed(failure) = lane.status() else {
-        return;
-    };
-    let t = app.theme();
-    let width = body.width.saturating_sub(4);
-    let mut spans = vec![t.span(&hints::failure(failure), Tone::Error)];
-    spans.push(t.span(
-        "  (Enter computes again; what is shown behind is the last good result, if any.)",
-        Tone::Dim,
-    ));
-    let lines = text::wrap(spans, width.saturating_sub(2) as usize);
-    let height = (lines.len() as u16 + 2).min(body.height.saturating_sub(2));
-    let area = Rect {
-        x: body.x + 2,
-        y: body.y + body.height.saturating_sub(height + 1),
-        width,
-        height,
-    };
-    frame.render_widget(Clear, area);
-    let title = Line::from(t.span(" failed ", Tone::Error));
-    frame.render_widget(Paragraph::new(lines).block(t.block(title)), area);
 }
 
 /// A lane's status as items, the stale marker first (so it is never

@@ -5,7 +5,6 @@
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Rect};
-use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
@@ -14,6 +13,7 @@ use super::super::app::{App, Pending, Popup, PresetItem};
 use super::super::editor::Editor;
 use super::super::quick::QuickEdit;
 use super::super::theme::{Theme, Tone};
+use super::input::input_line;
 use super::text;
 
 /// Draw the open popup, if any.
@@ -220,29 +220,6 @@ fn presets(
         t.span(" ↑↓ choose  Enter load  Esc or q close", Tone::Dim),
     ));
     boxed(frame, area, t, " presets ", lines, width);
-}
-
-/// An input line: a fresh value selected, else the cursor reversed.
-pub fn input_line(t: &Theme, label: &str, e: &Editor) -> Line<'static> {
-    let mut spans = vec![t.span(label, Tone::Dim)];
-    if e.fresh {
-        spans.push(Span::styled(e.text.clone(), t.selected()));
-        return Line::from(spans);
-    }
-    let (before, under, after) = e.parts();
-    let under = if under.is_empty() {
-        " ".to_string()
-    } else {
-        under
-    };
-    let edited = t.style(Tone::Accent).add_modifier(Modifier::UNDERLINED);
-    spans.push(Span::styled(before, edited));
-    spans.push(Span::styled(
-        under,
-        Style::default().add_modifier(Modifier::REVERSED),
-    ));
-    spans.push(Span::styled(after, edited));
-    Line::from(spans)
 }
 
 fn save(frame: &mut Frame, area: Rect, t: &Theme, editor: &Editor, error: Option<&str>) {

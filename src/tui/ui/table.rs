@@ -180,7 +180,7 @@ pub fn render(frame: &mut Frame, area: Rect, theme: &Theme, view: TableView, scr
         .map(|r| Row::new(r.cells.into_iter().take(columns)).style(r.style))
         .collect();
     let shown = rows.len();
-    let title = super::title(theme, view.title, area.width);
+    let title = super::text::title(theme, view.title, area.width);
     let mut bottom = format!(" rows {}–{} of {n} ", first + 1, first + shown);
     if shown == 0 {
         bottom = format!(" {n} rows ");

@@ -116,6 +116,26 @@ pub fn wrap(spans: Vec<Span<'static>>, max: usize) -> Vec<Line<'static>> {
     lines
 }
 
+/// A frame's title: whole items only, a space either side.
+pub fn title(
+    theme: &crate::tui::theme::Theme,
+    items: Vec<Item>,
+    frame_width: u16,
+) -> Line<'static> {
+    let mut line = fit(
+        items,
+        Span::raw(" "),
+        frame_width.saturating_sub(4) as usize,
+        1,
+    );
+    if !line.spans.is_empty() {
+        line.spans.insert(0, Span::raw(" "));
+        line.spans.push(Span::raw(" "));
+    }
+    let _ = theme;
+    line
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
