@@ -68,7 +68,7 @@ impl GridSpec {
     }
 }
 
-/// One point of a map (`sweep --param2` JSON contract).
+/// One point of a map (the JSON contract of a two-parameter sweep, docs/CLI.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GridPoint {
     /// The first parameter's value.

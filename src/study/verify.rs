@@ -53,7 +53,7 @@ pub enum Comparison {
     AtMost,
 }
 
-/// One check's outcome (`verify --format json`).
+/// One check's outcome (an item of the `verify` JSON, docs/CLI.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Check {
     /// Short name.
