@@ -6,59 +6,11 @@
 //! beam section of `show --format json`), not copied from the program.
 
 use std::path::Path;
-use std::time::Duration;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-/// What a finished command gave.
-struct Out {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-/// `railvib ARGS` with `RAILVIB_CONFIG_DIR` pointing at `config` (so the
-/// user's own presets never leak in), killed after 60 s.
-fn railvib_in(config: &Path, args: &[&str]) -> Out {
-    let out = Command::cargo_bin("railvib")
-        .expect("the railvib binary is built")
-        .env("RAILVIB_CONFIG_DIR", config)
-        .env_remove("NO_COLOR")
-        .args(args)
-        .timeout(Duration::from_secs(60))
-        .output()
-        .expect("railvib runs");
-    Out {
-        code: out.status.code(),
-        stdout: String::from_utf8(out.stdout).expect("stdout is UTF-8"),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-/// Run with an empty config directory and require exit code 0; give stdout.
-fn ok(args: &[&str]) -> String {
-    let config = tempfile::tempdir().expect("temp dir");
-    ok_in(config.path(), args)
-}
-
-/// Run with `config` and require exit code 0; give stdout.
-fn ok_in(config: &Path, args: &[&str]) -> String {
-    let out = railvib_in(config, args);
-    assert_eq!(
-        out.code,
-        Some(0),
-        "railvib {args:?} failed\nstderr: {}\nstdout: {}",
-        out.stderr,
-        out.stdout
-    );
-    assert!(
-        !out.stderr.contains("panicked"),
-        "railvib {args:?}: {}",
-        out.stderr
-    );
-    out.stdout
-}
+mod common;
+use common::{ok, ok_in, railvib_in};
 
 /// A CSV document's table after its provenance comment, which must lead it:
 /// `# railvib_version=… scenario_hash=<64 hex digits> …`.

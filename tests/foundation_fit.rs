@@ -5,10 +5,15 @@
 
 use std::f64::consts::PI;
 use std::path::Path;
-use std::time::Duration;
 
-use assert_cmd::Command;
 use serde_json::Value;
+
+mod common;
+
+/// (exit code, stdout, stderr) of `railvib ARGS`.
+fn railvib(args: &[&str]) -> (Option<i32>, String, String) {
+    common::railvib(args).parts()
+}
 
 /// The (stiffness, relaxation time) of each branch of a fitted `[foundation]` in JSON.
 fn branches_of(f: &Value) -> Vec<(f64, f64)> {
@@ -19,20 +24,6 @@ fn branches_of(f: &Value) -> Vec<(f64, f64)> {
         .iter()
         .map(|b| (num(b, "stiffness"), num(b, "relaxation_time")))
         .collect()
-}
-
-fn railvib(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::cargo_bin("railvib")
-        .expect("binary")
-        .args(args)
-        .timeout(Duration::from_secs(60))
-        .output()
-        .expect("runs");
-    (
-        out.status.code(),
-        String::from_utf8(out.stdout).expect("UTF-8"),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// (K′, η) of K0 and branches (K_k, τ_k) at f Hz.

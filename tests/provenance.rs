@@ -3,32 +3,15 @@
 //! with both; the hash is one scenario's however it is written down and
 //! changes with any number.
 
-use std::time::Duration;
-
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn railvib(args: &[&str]) -> String {
-    let config = tempfile::tempdir().unwrap();
-    let out = Command::cargo_bin("railvib")
-        .unwrap()
-        .env("RAILVIB_CONFIG_DIR", config.path())
-        .args(args)
-        .timeout(Duration::from_secs(60))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "railvib {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
+mod common;
+use common::ok;
 
 fn hash_of(args: &[&str]) -> String {
     let mut all = vec!["show", "--format", "json"];
     all.extend_from_slice(args);
-    let v: Value = serde_json::from_str(&railvib(&all)).unwrap();
+    let v: Value = serde_json::from_str(&ok(&all)).unwrap();
     let h = v["scenario_hash"].as_str().expect("show prints the hash");
     assert!(
         h.len() == 64 && h.chars().all(|c| c.is_ascii_hexdigit()),
@@ -50,9 +33,9 @@ fn version_ok(v: &Value) {
 fn one_scenario_given_four_ways_has_one_hash_and_a_changed_mass_another() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("copy.toml");
-    let toml = railvib(&["show", "--format", "toml"]).replace("uic60-soft", "renamed");
+    let toml = ok(&["show", "--format", "toml"]).replace("uic60-soft", "renamed");
     std::fs::write(&path, toml).unwrap();
-    let shown: Value = serde_json::from_str(&railvib(&["show", "--format", "json"])).unwrap();
+    let shown: Value = serde_json::from_str(&ok(&["show", "--format", "json"])).unwrap();
     let mass = shown["oscillator"]["mass"].as_f64().unwrap();
     let pi3 = shown["pi"]["pi3"].as_f64().unwrap();
     let base = hash_of(&[]);
@@ -84,11 +67,11 @@ fn every_json_and_csv_output_names_the_build_and_the_scenario() {
     ];
     let commands: [&[&str]; 4] = [&["run"], &["modes"], &sweep, &["show", "--format", "json"]];
     for args in commands {
-        let v: Value = serde_json::from_str(&railvib(args)).unwrap();
+        let v: Value = serde_json::from_str(&ok(args)).unwrap();
         version_ok(&v);
         assert_eq!(v["scenario_hash"], base.as_str(), "{args:?}");
     }
-    let study: Value = serde_json::from_str(&railvib(&["study", "fig7", "--quiet"])).unwrap();
+    let study: Value = serde_json::from_str(&ok(&["study", "fig7", "--quiet"])).unwrap();
     version_ok(&study);
     assert!(
         study["scenario_hash"]
@@ -100,7 +83,7 @@ fn every_json_and_csv_output_names_the_build_and_the_scenario() {
         vec!["modes", "--format", "csv"],
         [&sweep[..], &["--format", "csv"]].concat(),
     ] {
-        let text = railvib(&args);
+        let text = ok(&args);
         let first = text.lines().next().unwrap();
         assert!(
             first.starts_with(&format!("# railvib_version={}", env!("CARGO_PKG_VERSION"))),

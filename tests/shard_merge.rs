@@ -5,42 +5,17 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Stdio};
-use std::time::Duration;
 
-use assert_cmd::Command;
 use assert_cmd::cargo::cargo_bin;
 use serde_json::Value;
+
+mod common;
+use common::{ok, railvib};
 
 const SWEEP: [&str; 11] = [
     "sweep", "--param", "pi9", "--from", "1e-3", "--to", "1e-1", "--points", "7", "--log",
     "--quiet",
 ];
-
-struct Out {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn railvib(args: &[&str]) -> Out {
-    let out = Command::cargo_bin("railvib")
-        .unwrap()
-        .args(args)
-        .timeout(Duration::from_secs(120))
-        .output()
-        .unwrap();
-    Out {
-        code: out.status.code(),
-        stdout: String::from_utf8(out.stdout).unwrap(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = railvib(args);
-    assert_eq!(out.code, Some(0), "railvib {args:?}: {}", out.stderr);
-    out.stdout
-}
 
 /// Start the N parts as N processes at once, each writing its own file.
 fn run_parts(dir: &Path, extra: &[&str], n: usize, ext: &str) -> Vec<PathBuf> {
@@ -62,6 +37,17 @@ fn run_parts(dir: &Path, extra: &[&str], n: usize, ext: &str) -> Vec<PathBuf> {
         .into_iter()
         .map(|(mut c, f)| {
             assert!(c.wait().unwrap().success(), "{f:?}");
+            f
+        })
+        .collect()
+}
+
+/// Run the N parts of `args` one after another, each into `{stem}{k}.{ext}`.
+fn parts_in(dir: &Path, args: &[&str], n: usize, (stem, ext): (&str, &str)) -> Vec<PathBuf> {
+    (1..=n)
+        .map(|k| {
+            let f = dir.join(format!("{stem}{k}.{ext}"));
+            std::fs::write(&f, ok(&[args, &["--shard", &format!("{k}/{n}")]].concat())).unwrap();
             f
         })
         .collect()
@@ -187,34 +173,14 @@ fn a_sharded_map_merges_into_the_whole_map() {
     ];
     let whole = ok(&map);
     let dir = tempfile::tempdir().unwrap();
-    let files: Vec<PathBuf> = (1..=4)
-        .map(|k| {
-            let f = dir.path().join(format!("m{k}.csv"));
-            std::fs::write(
-                &f,
-                ok(&[&map[..], &["--shard", &format!("{k}/4")]].concat()),
-            )
-            .unwrap();
-            f
-        })
-        .collect();
+    let files = parts_in(dir.path(), &map, 4, ("m", "csv"));
     assert_eq!(ok(&[&["merge"], &paths(&files)[..]].concat()), whole);
 
     // JSON parts merge with the heat map the whole map draws.
     let json_map: Vec<&str> = map[..map.len() - 2].to_vec();
     let whole_svg = dir.path().join("whole.svg");
     ok(&[&json_map[..], &["--svg", whole_svg.to_str().unwrap()]].concat());
-    let parts: Vec<PathBuf> = (1..=3)
-        .map(|k| {
-            let f = dir.path().join(format!("m{k}.json"));
-            std::fs::write(
-                &f,
-                ok(&[&json_map[..], &["--shard", &format!("{k}/3")]].concat()),
-            )
-            .unwrap();
-            f
-        })
-        .collect();
+    let parts = parts_in(dir.path(), &json_map, 3, ("m", "json"));
     let merged_svg = dir.path().join("merged.svg");
     ok(&[
         &["merge", "--svg", merged_svg.to_str().unwrap()],
@@ -253,14 +219,7 @@ fn a_modes_sweep_with_an_empty_part_merges() {
     for format in ["json", "csv"] {
         let with_format = [&sweep[..], &["--format", format]].concat();
         let whole = ok(&with_format);
-        let files: Vec<PathBuf> = (1..=5)
-            .map(|k| {
-                let f = dir.path().join(format!("modes{k}.{format}"));
-                let text = ok(&[&with_format[..], &["--shard", &format!("{k}/5")]].concat());
-                std::fs::write(&f, text).unwrap();
-                f
-            })
-            .collect();
+        let files = parts_in(dir.path(), &with_format, 5, ("modes", format));
         assert_eq!(
             ok(&[&["merge"], &paths(&files)[..]].concat()),
             whole,

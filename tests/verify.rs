@@ -2,19 +2,16 @@
 //! fields, all pass on this build, and the references are the closed forms
 //! recomputed here from the presets' own numbers (not railvib's output).
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
+mod common;
+
+/// (exit code, stdout) of `railvib ARGS`.
 fn railvib(args: &[&str]) -> (Option<i32>, String) {
-    let out = Command::cargo_bin("railvib")
-        .unwrap()
-        .args(args)
-        .timeout(Duration::from_secs(60))
-        .output()
-        .unwrap();
-    (out.status.code(), String::from_utf8(out.stdout).unwrap())
+    let (code, stdout, _) = common::railvib(args).parts();
+    (code, stdout)
 }
 
 fn check<'a>(v: &'a Value, name: &str) -> &'a Value {
