@@ -9,8 +9,8 @@
 //!   v̈_k = g − 2ζ_kω_k v̇_k − ω_k² v_k − Υ_k Σ_i [φ_i q̈_i + 2φ′_i ẋ q̇_i + φ″_i ẋ² q_i](x_k),
 //!   λ̇_ib = q̇_i − λ_ib/τ_b,
 //! (c the Kelvin-Voigt dashpot of the bed), starting from static equilibrium v_k = g/ω_k² with the beam at rest; Υ_k is
-//! judged on each step's open interval and v_k, v̇_k stay continuous when it
-//! jumps. The RK4 solution is checked against itself at half the step (so the
+//! judged on each step's open interval and, where it jumps, the mass's
+//! absolute displacement and velocity stay continuous (no impulse acts). The RK4 solution is checked against itself at half the step (so the
 //! oracle is converged), then railvib's peaks — beam over 201 span points,
 //! under the vehicles, at midspan, and the masses' absolute acceleration
 //! g − 2ζωv̇ − ω²v while on the span — sampled at the same step points (`analysis.max_step`
@@ -271,6 +271,30 @@ impl Problem {
         }
     }
 
+    /// Where Υ_k jumps at t, the mass's absolute y_k = v_k + Υ_k u(x_k) and
+    /// ẏ_k stay continuous (no impulse acts): v_k, v̇_k take the jump of the
+    /// rail's displacement and velocity under the contact,
+    /// u̇_c = Σ_i [φ_i q̇_i + ẋ φ′_i q_i](x_k).
+    fn keep_absolute(&self, t: f64, was: &[bool], on: &[bool], y: &mut [f64]) {
+        let m = self.m;
+        let base = 2 * self.vehicles.len();
+        for k in 0..self.vehicles.len() {
+            if was[k] == on[k] {
+                continue;
+            }
+            let x = self.position(k, t).clamp(0.0, self.l);
+            let (mut u, mut ud) = (0.0, 0.0);
+            for i in 1..=m {
+                let (phi, dphi, _) = self.shape(i, x);
+                u += phi * y[base + i - 1];
+                ud += phi * y[base + m + i - 1] + self.speed * dphi * y[base + i - 1];
+            }
+            let sign = if on[k] { -1.0 } else { 1.0 };
+            y[2 * k] += sign * u;
+            y[2 * k + 1] += sign * ud;
+        }
+    }
+
     /// Peaks at the sample times `times` (which start at 0), each interval
     /// integrated with `sub` RK4 steps. The contact flags of a sample are
     /// those of the interval that ends there, as railvib records them.
@@ -318,9 +342,12 @@ impl Problem {
                 }
             }
         };
-        record(times[0], &self.contact(times[0], times[1]), &y);
+        let mut was = self.contact(times[0], times[1]);
+        record(times[0], &was, &y);
         for w in times.windows(2) {
             let on = self.contact(w[0], w[1]);
+            self.keep_absolute(w[0], &was, &on, &mut y);
+            was.clone_from(&on);
             let h = (w[1] - w[0]) / sub as f64;
             for k in 0..sub {
                 self.rk4_step(w[0] + k as f64 * h, h, &on, &mut y);
@@ -497,7 +524,7 @@ fn both_schemes_match_rk4_with_damping_and_two_branches() {
 
 /// Two vehicles on the other boundaries. On free and clamped-free ends the
 /// beam moves where a vehicle enters or leaves, so this exercises keeping the
-/// relative displacement and velocity continuous at the window's jumps.
+/// masses' absolute displacement and velocity continuous at the window's jumps.
 #[test]
 fn both_schemes_match_rk4_with_two_vehicles_on_other_boundaries() {
     for boundary in [

@@ -18,10 +18,8 @@
 //! quadratic through s = 0, h/2, h (exponential Lobatto IIIA collocation,
 //! order 4; the block-diagonal part is integrated exactly, see
 //! [`BlockOperators`]). The unknowns are the spring forces F_c(h/2), F_c(h):
-//! a 2S×2S solve for S springs. Where a contact enters or leaves, y is
-//! re-based by P Δu (P the vehicle's quasi-static following) so that the
-//! motion relative to the rail stays continuous, as in the paper's relative
-//! formulation.
+//! a 2S×2S solve for S springs. Where a contact enters or leaves, the
+//! vehicles' absolute (y, ẏ) stay continuous: no impulse acts there.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -543,32 +541,9 @@ impl Stepper for FastStepper<'_> {
         true
     }
 
-    fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]) {
-        if !same_time(self.shape_end_time, t) {
-            self.eval_end_shapes(t);
-        }
-        let (m, b, speed) = (self.m, self.b, self.model.speed(t));
-        for (c, contact) in self.model.contacts.iter().enumerate() {
-            let Some(s) = &contact.spring else { continue };
-            if before[c] == after[c] {
-                continue;
-            }
-            let shapes = &self.shape_end[c * m..(c + 1) * m];
-            let (mut u, mut ud) = (0.0, 0.0);
-            for (sh, y) in shapes.iter().zip(self.modes.chunks_exact(b)) {
-                u += sh.phi * y[0];
-                ud += sh.phi * y[1] + speed * sh.slope * y[0];
-            }
-            // y − P u stays: y gains (Υ_after − Υ_before)·P u.
-            let sign = if after[c] { 1.0 } else { -1.0 };
-            let v = &self.model.vehicles[contact.vehicle];
-            let at = self.start[contact.vehicle];
-            for r in 0..v.dofs {
-                let p = v.follow[(r, s.local)];
-                self.vehicle_state[at + r] += sign * p * u;
-                self.vehicle_state[at + v.dofs + r] += sign * p * ud;
-            }
-        }
+    fn change_contact(&mut self, _t: f64, _before: &[bool], _after: &[bool]) {
+        // The state holds the vehicles' absolute (y, ẏ): no impulse acts
+        // where a contact enters or leaves, so they stay as they are.
     }
 
     fn has_midpoints(&self) -> bool {

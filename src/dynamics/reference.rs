@@ -464,8 +464,38 @@ impl Stepper for ReferenceStepper<'_> {
         true
     }
 
-    fn change_contact(&mut self, _t: f64, _before: &[bool], _after: &[bool]) {
-        // The state holds ỹ = y − P u itself: it stays continuous.
+    fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]) {
+        // The vehicles' absolute (y, ẏ) stay continuous (no impulse acts): the
+        // state holds ỹ = y − P u over the springs on the span, so a spring
+        // that enters takes P u_c, P u̇_c out of ỹ and one that leaves puts
+        // them back (u_c = 0 on the rigid ground off the span).
+        let (model, layout) = (self.model, &self.layout);
+        let speed = model.speed(t);
+        let mb = layout.mode_base;
+        for (c, contact) in model.contacts.iter().enumerate() {
+            let Some(s) = &contact.spring else { continue };
+            if before[c] == after[c] {
+                continue;
+            }
+            let shapes = &mut self.shapes[c];
+            model.basis.eval_into(model.position(c, t), shapes);
+            let (mut u, mut ud) = (0.0, 0.0);
+            for (i, sh) in shapes.iter().enumerate() {
+                let q = self.z[mb + 2 * i] / layout.scale[mb + 2 * i];
+                u += sh.phi * q;
+                ud += sh.phi * self.z[mb + 2 * i + 1] + speed * sh.slope * q;
+            }
+            let sign = if after[c] { -1.0 } else { 1.0 };
+            let sys = &model.vehicles[contact.vehicle];
+            let base = layout.vehicle_base[contact.vehicle];
+            for r in 0..sys.dofs {
+                let p = sys.follow[(r, s.local)];
+                self.z[base + r] += sign * p * u * layout.scale[base + r];
+                self.z[base + sys.dofs + r] += sign * p * ud;
+            }
+        }
+        // D(t) assembled before the change is for the old window.
+        self.end_at = None;
     }
 
     fn sample(&mut self, t: f64, contact: &[bool], out: &mut Sample) {

@@ -61,7 +61,8 @@ pub trait Stepper {
     fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool;
 
     /// The window function changes at `t` from `before` to `after`: keep
-    /// each vehicle's motion relative to the rail continuous.
+    /// each vehicle's absolute state y, ẏ continuous (no impulse on a body
+    /// where a contact enters or leaves the span; docs/THEORY.md §4).
     fn change_contact(&mut self, t: f64, before: &[bool], after: &[bool]);
 
     /// The state at the current time `t` (the end of the last step), with
