@@ -1,7 +1,7 @@
 #!/bin/sh
-# Regenerate the README's text screenshots: one frame per TUI tab at 100x30,
+# Regenerate the TUI guide's text screenshots: one frame per TUI tab at 100x30,
 # drawn by the scripted headless mode of the release binary, and put them
-# into README.md's "## The terminal UI" section (each ```text block after a
+# into docs/TUI.md (each ```text block after a
 # line naming the shot, e.g. "<!-- screen: peaks -->").
 #
 #   sh assets/screens.sh          (from anywhere in the repository)
@@ -29,18 +29,18 @@ shot response "4 <wait>" tui
 shot peaks "5 <wait>" tui
 shot foundation "6 <wait>" "tui --preset uic60-eva-pad"
 shot demo "<wait> <tick> <tick> <tick> <wait>" demo
-# Splice each shot into the README after its marker.
+# Splice each shot into docs/TUI.md after its marker.
 python3 - "$out" <<'PY'
 import re, sys, pathlib
 out = pathlib.Path(sys.argv[1])
-readme = pathlib.Path("README.md")
+readme = pathlib.Path("docs/TUI.md")
 text = readme.read_text()
 for shot in ["parameters", "modes", "frequencies", "response", "peaks", "foundation", "demo"]:
     frame = (out / f"{shot}.txt").read_text().rstrip("\n")
     pattern = re.compile(r"(<!-- screen: %s -->\n```text\n)(.*?)(^```$)" % shot, re.S | re.M)
     text, n = pattern.subn(lambda m: m.group(1) + frame + "\n" + m.group(3), text)
     if n != 1:
-        sys.exit(f"README.md: no screen marker for {shot}")
+        sys.exit(f"docs/TUI.md: no screen marker for {shot}")
 readme.write_text(text)
-print("README.md updated")
+print("docs/TUI.md updated")
 PY
