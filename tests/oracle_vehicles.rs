@@ -107,16 +107,13 @@ impl Vehicle {
 
     fn spring(&mut self, terms: &[(usize, f64)], k: f64, c: f64, contact: Option<f64>) {
         self.springs.push(Spring {
-            a: terms
-                .to_vec()
-                .into_iter()
-                .fold(Vec::new(), |mut a, (j, v)| {
-                    if a.len() <= j {
-                        a.resize(j + 1, 0.0);
-                    }
-                    a[j] += v;
-                    a
-                }),
+            a: terms.iter().copied().fold(Vec::new(), |mut a, (j, v)| {
+                if a.len() <= j {
+                    a.resize(j + 1, 0.0);
+                }
+                a[j] += v;
+                a
+            }),
             k,
             c,
             contact,

@@ -91,7 +91,7 @@ fn a_bogie_with_vanishing_axle_spacing_is_one_oscillator() {
             eprintln!("{scheme:?} {:?}: bogie vs oscillator {errors:?}", x.method);
             assert!(errors.iter().all(|e| *e < 1e-3), "{errors:?}");
             // The two axles carry what the one spring does.
-            let (fb, fo) = (x.vehicles[0], y.vehicles[0]);
+            let (fb, fo) = (&x.vehicles[0], &y.vehicles[0]);
             assert!(
                 rel(
                     fb.contact_force_max.unwrap() * 2.0,
@@ -281,7 +281,7 @@ fn a_wheel_that_would_lift_is_reported() {
         w.contains("vehicles[0]") && w.contains("lift") && w.contains("linear"),
         "{w}"
     );
-    let lift = run.report.vehicles[0].exact.unwrap().lift.unwrap();
+    let lift = run.report.vehicles[0].exact.as_ref().unwrap().lift.unwrap();
     assert!(lift.force < 0.0 && lift.time > 0.0);
     // The smooth paper case never lifts.
     let paper = run_with(

@@ -37,7 +37,7 @@ const MIN_STEPS_PER_TRANSIT: f64 = 40.0;
 pub fn resolved_frequency(scenario: &Scenario, basis: &ModalBasis, rtol: f64) -> f64 {
     let mut fastest = 0.0f64;
     for p in scenario.vehicles() {
-        fastest = fastest.max(p.spec.model().highest_frequency());
+        fastest = fastest.max(p.spec.model().highest_frequency(scenario.analysis.gravity));
     }
     let rho_a = basis.mass_per_length;
     let zeta = scenario.beam.damping_ratio;

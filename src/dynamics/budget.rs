@@ -29,7 +29,7 @@ fn longest_fast_step(scenario: &Scenario) -> f64 {
     let theta = THETA_AT_1E4 * (scenario.analysis.rtol / 1e-4).cbrt();
     let mut fastest = frequency_of_mode(scenario, 1);
     for p in scenario.vehicles() {
-        fastest = fastest.max(p.spec.model().highest_frequency());
+        fastest = fastest.max(p.spec.model().highest_frequency(scenario.analysis.gravity));
     }
     let mut dt = scenario.travel_time() / 40.0;
     if fastest > 0.0 {

@@ -28,6 +28,7 @@ use super::lu::solve_in_place;
 use super::model::DynamicModel;
 use super::stepper::{ContactSample, Sample, Stepper, same_time};
 use crate::modal::ShapeValues;
+use crate::model::vehicle::hertz_force;
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
@@ -84,6 +85,31 @@ pub struct FastStepper<'a> {
     /// k φ_i + c ẋ φ′_i and c φ_i of each contact at nodes 1, 2: index ((c·2 + j−1)·m + i).
     coef_k: Vec<f64>,
     coef_c: Vec<f64>,
+    /// C_H of each unknown's row pair's Hertz contact (None: a linear spring).
+    hertz_rows: Vec<Option<f64>>,
+    /// Newton's A, known part and iterate.
+    base: DMatrix<f64>,
+    known: DVector<f64>,
+    /// a_rr of each row, as the solve's system has 1 − a_rr on its diagonal.
+    diagonal_influence: Vec<f64>,
+    trial: Vec<f64>,
+    /// The largest static contact load, N: Newton's scale.
+    force_scale: f64,
+}
+
+/// Newton's iterations on the Hertz contacts before a step is refused.
+const NEWTON_ITERATIONS: usize = 60;
+/// … and its tolerance on the forces' update, relative to the static load.
+const NEWTON_TOLERANCE: f64 = 1e-11;
+
+/// (k, c) that a contact's row reads of its compression: the spring's own,
+/// or (1, 0) for a Hertz contact, whose row holds the compression δ itself.
+fn gains(s: &super::model::Spring) -> (f64, f64) {
+    if s.hertz.is_some() {
+        (1.0, 0.0)
+    } else {
+        (s.stiffness, s.damping)
+    }
 }
 
 impl<'a> FastStepper<'a> {
@@ -101,6 +127,17 @@ impl<'a> FastStepper<'a> {
         }
         let (unknown, springs) = model.spring_numbers();
         let nc = model.contacts.len();
+        let mut hertz_rows = vec![None; 2 * springs];
+        let mut force_scale: f64 = 0.0;
+        for (c, u) in model.contacts.iter().zip(&unknown) {
+            let (Some(s), Some(u)) = (&c.spring, u) else {
+                continue;
+            };
+            hertz_rows[2 * u] = s.hertz;
+            hertz_rows[2 * u + 1] = s.hertz;
+            let v = &model.vehicles[c.vehicle];
+            force_scale = force_scale.max(s.stiffness * dot(&s.attach, &v.rest).abs());
+        }
         let widest = model.vehicles.iter().map(|v| 2 * v.dofs).max().unwrap_or(0);
         let mut s = FastStepper {
             model,
@@ -133,6 +170,12 @@ impl<'a> FastStepper<'a> {
             g: [vec![0.0; m], vec![0.0; m], vec![0.0; m]],
             coef_k: vec![0.0; nc * 2 * m],
             coef_c: vec![0.0; nc * 2 * m],
+            hertz_rows,
+            base: DMatrix::zeros(2 * springs, 2 * springs),
+            known: DVector::zeros(2 * springs),
+            diagonal_influence: vec![0.0; 2 * springs],
+            trial: vec![0.0; 2 * springs],
+            force_scale: force_scale.max(f64::MIN_POSITIVE),
         };
         s.eval_end_shapes(0.0);
         s
@@ -179,9 +222,10 @@ impl<'a> FastStepper<'a> {
         let model = self.model;
         for (c, cm) in model.contacts.iter().enumerate() {
             let Some(sp) = &cm.spring else { continue };
+            let (k, cd) = gains(sp);
             for (l, tl) in [t, t + 0.5 * h, t + h].into_iter().enumerate() {
                 let (r, rd) = model.irregularity(c, tl);
-                self.surface[c][l] = -sp.stiffness * r - sp.damping * rd;
+                self.surface[c][l] = -k * r - cd * rd;
             }
         }
         let speed = model.speed(t);
@@ -246,13 +290,17 @@ impl<'a> FastStepper<'a> {
     }
 
     /// F_c from vehicle state `state`, rail kinematics (u, u̇) under it and
-    /// the irregularity's part −k r − c ṙ.
+    /// the irregularity's part −k r − c ṙ (−r for a Hertz contact, whose
+    /// force is C_H δ^{3/2} of the compression δ = aᵀy − u − r).
     fn spring_force(&self, state: &[f64], c: usize, (u, ud): (f64, f64), surface: f64) -> f64 {
         let contact = &self.model.contacts[c];
         let Some(s) = &contact.spring else {
             return contact.load;
         };
         let (top, top_v) = self.spring_top(state, c);
+        if let Some(constant) = s.hertz {
+            return hertz_force(constant, top - u + surface).0;
+        }
         s.stiffness * (top - u) + s.damping * (top_v - ud) + surface
     }
 
@@ -262,7 +310,7 @@ impl<'a> FastStepper<'a> {
         let m = self.m;
         for (c, contact) in self.model.contacts.iter().enumerate() {
             let Some(s) = &contact.spring else { continue };
-            let (k, cd) = (s.stiffness, s.damping);
+            let (k, cd) = gains(s);
             for j in 1..=2 {
                 let at = (c * 2 + j - 1) * m;
                 let node = (c * 3 + j) * m;
@@ -287,7 +335,8 @@ impl<'a> FastStepper<'a> {
         if let (Some(sp), true) = (&other.spring, other.vehicle == contact.vehicle) {
             let n = self.model.vehicles[contact.vehicle].dofs;
             let w = &self.ops.vehicles[contact.vehicle].spring[sp.local][j][l];
-            a -= s.stiffness * dot(&s.attach, &w[..n]) + s.damping * dot(&s.attach, &w[n..]);
+            let (k, cd) = gains(s);
+            a -= k * dot(&s.attach, &w[..n]) + cd * dot(&s.attach, &w[n..]);
         }
         let at = (c * 2 + j - 1) * m;
         let (ck, cc) = (&self.coef_k[at..at + m], &self.coef_c[at..at + m]);
@@ -319,7 +368,8 @@ impl<'a> FastStepper<'a> {
         for i in 0..m {
             coupled += ck[i] * q[i] + cc[i] * qd[i];
         }
-        s.stiffness * top + s.damping * top_v - coupled + self.surface[c][j]
+        let (k, cd) = gains(s);
+        k * top + cd * top_v - coupled + self.surface[c][j]
     }
 
     /// The known parts at nodes 1 and 2: the free response of every block.
@@ -418,7 +468,13 @@ impl<'a> FastStepper<'a> {
                     for l in 1..=2 {
                         let a = self.influence(c, j, cp, l);
                         match self.unknown[cp] {
-                            Some(up) => self.system[(row, 2 * up + (l - 1))] = -a,
+                            Some(up) => {
+                                let col = 2 * up + (l - 1);
+                                self.system[(row, col)] = -a;
+                                if col == row {
+                                    self.diagonal_influence[row] = a;
+                                }
+                            }
                             None => known += a * self.forces[cp][l],
                         }
                     }
@@ -427,7 +483,20 @@ impl<'a> FastStepper<'a> {
                 self.rhs[row] = known;
             }
         }
-        if !solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots) {
+        let solved = if self.hertz_rows.iter().any(Option::is_some) {
+            // A = I − system exactly: the diagonal's 1 was added to −a_rr.
+            let n = self.rhs.len();
+            for r in 0..n {
+                for k in 0..n {
+                    self.base[(r, k)] = -self.system[(r, k)];
+                }
+                self.base[(r, r)] = self.diagonal_influence[r];
+            }
+            self.newton()
+        } else {
+            solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots)
+        };
+        if !solved {
             return false;
         }
         for c in 0..nc {
@@ -437,6 +506,63 @@ impl<'a> FastStepper<'a> {
             }
         }
         true
+    }
+
+    /// The forces at nodes 1 and 2 with Hertz contacts among the springs,
+    /// into `rhs`, by Newton's method from the node-0 forces. Each row
+    /// holds v = known + A F (`base` = A, `rhs` = known on entry): a linear
+    /// spring's force, or a Hertz contact's compression δ, whose force is
+    /// g(δ) = C_H max(δ, 0)^{3/2}; so R(F) = F − g(known + A F) = 0 with the
+    /// Jacobian I − diag(g′) A (a linear row's g′ = 1; a wheel in the air
+    /// has g = g′ = 0, its force 0). A is kept as it is, not as I − A: a
+    /// compression per newton is ~1e-9 m, and 1 − A would drown it.
+    fn newton(&mut self) -> bool {
+        let n = self.rhs.len();
+        self.known.copy_from(&self.rhs);
+        for c in 0..self.model.contacts.len() {
+            if let Some(u) = self.unknown[c] {
+                self.trial[2 * u] = self.forces[c][0];
+                self.trial[2 * u + 1] = self.forces[c][0];
+            }
+        }
+        for _ in 0..NEWTON_ITERATIONS {
+            for r in 0..n {
+                let af: f64 = (0..n).map(|k| self.base[(r, k)] * self.trial[k]).sum();
+                let value = self.known[r] + af;
+                let (g, dg) = match self.hertz_rows[r] {
+                    Some(constant) => hertz_force(constant, value),
+                    None => (value, 1.0),
+                };
+                for k in 0..n {
+                    let eye = if k == r { 1.0 } else { 0.0 };
+                    self.system[(r, k)] = eye - dg * self.base[(r, k)];
+                }
+                self.rhs[r] = g - self.trial[r];
+            }
+            if !solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots) {
+                return false;
+            }
+            let mut largest: f64 = 0.0;
+            for (f, d) in self.trial.iter_mut().zip(self.rhs.iter()) {
+                *f += d;
+                largest = largest.max(d.abs());
+            }
+            if !largest.is_finite() {
+                return false;
+            }
+            if largest <= NEWTON_TOLERANCE * self.force_scale {
+                for (r, f) in self.trial.iter().enumerate() {
+                    // A wheel in the air carries exactly nothing.
+                    self.rhs[r] = if self.hertz_rows[r].is_some() {
+                        f.max(0.0)
+                    } else {
+                        *f
+                    };
+                }
+                return true;
+            }
+        }
+        false
     }
 
     /// G's q̇_i entries at the three nodes from the contacts' forces.
@@ -568,6 +694,7 @@ impl Stepper for FastStepper<'_> {
                 in_contact: on,
                 displacement: u,
                 force: if on { f } else { 0.0 },
+                load: f,
             };
         }
         let mut scratch = std::mem::take(&mut self.vehicle_scratch);
@@ -599,7 +726,8 @@ impl Stepper for FastStepper<'_> {
             let surface = match &model.contacts[c].spring {
                 Some(sp) => {
                     let (r, rd) = model.irregularity(c, t);
-                    -sp.stiffness * r - sp.damping * rd
+                    let (k, cd) = gains(sp);
+                    -k * r - cd * rd
                 }
                 None => 0.0,
             };
@@ -610,6 +738,7 @@ impl Stepper for FastStepper<'_> {
                 in_contact: on,
                 displacement: kin.0,
                 force: if on { force } else { 0.0 },
+                load: force,
             };
         }
         for (v, sys) in model.vehicles.iter().enumerate() {

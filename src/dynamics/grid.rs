@@ -35,7 +35,7 @@ pub struct TimeGrid {
 pub fn rule_step(scenario: &Scenario) -> f64 {
     let mut dt = scenario.travel_time() / 50.0;
     for p in scenario.vehicles() {
-        let w = p.spec.model().highest_frequency();
+        let w = p.spec.model().highest_frequency(scenario.analysis.gravity);
         if w > 0.0 {
             dt = dt.min(2.0 * PI / w / 8.0);
         }

@@ -13,6 +13,7 @@ mod convergence;
 mod envelope;
 mod fast;
 mod fast_ops;
+mod flight;
 mod gemm;
 mod grid;
 mod lu;
@@ -33,6 +34,7 @@ pub use accuracy::{accuracy_step, resolved_frequency};
 pub use amplification::static_peak;
 pub use budget::{check_scheme_size, check_work, plan_grid, plan_grid_with, work_steps};
 pub use convergence::{Convergence, MethodConvergence, PeakErrors};
+pub use flight::WheelFlight;
 pub use grid::{Segment, TimeGrid, rule_step};
 pub use model::{
     BranchRate, ContactModel, DynamicModel, Method, ModeParameters, SPAN_POINTS, Spring,

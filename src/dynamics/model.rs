@@ -15,8 +15,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::modal::{ModalBasis, mse_mode};
+use crate::model::defect::Defect;
 use crate::model::irregularity::Surface;
-use crate::model::vehicle::{Coupling, VehicleDynamics};
+use crate::model::vehicle::{Coupling, VehicleDynamics, WheelFlat};
 use crate::model::{FoundationLaw, Scenario, Transit};
 
 /// Which model of the foundation's damping.
@@ -67,6 +68,9 @@ pub struct Spring {
     pub stiffness: f64,
     /// c, N s/m.
     pub damping: f64,
+    /// Some(C_H): a Hertz contact F = C_H max(δ, 0)^{3/2} with δ = aᵀy − u − r
+    /// (`stiffness` its secant at the static load, `damping` 0).
+    pub hertz: Option<f64>,
     /// Its place among the owning vehicle's springs.
     pub local: usize,
 }
@@ -82,6 +86,8 @@ pub struct ContactModel {
     pub spring: Option<Spring>,
     /// The constant force it puts on the rail besides its spring, N.
     pub load: f64,
+    /// A flat on its wheel, whose versed sine it rides besides the rail's surface.
+    pub flat: Option<WheelFlat>,
 }
 
 /// A vehicle's linear system with what the steppers derive from it.
@@ -138,6 +144,7 @@ fn register_contacts(
                 attach,
                 stiffness: k,
                 damping,
+                hertz,
             } => {
                 let a = DVector::from_column_slice(attach);
                 k_tot += &a * a.transpose() * *k;
@@ -148,6 +155,7 @@ fn register_contacts(
                     attach: attach.clone(),
                     stiffness: *k,
                     damping: *damping,
+                    hertz: *hertz,
                     local,
                 };
                 (Some(spring), 0.0)
@@ -158,6 +166,7 @@ fn register_contacts(
             offset: offset + c.offset,
             spring,
             load,
+            flat: None,
         });
     }
     let b_k = DMatrix::from_fn(n, springs.len(), |r, c| columns[c][r]);
@@ -255,6 +264,8 @@ pub struct DynamicModel {
     pub transit: Transit,
     /// The rail's irregularity r(x) (docs/THEORY.md §4.1).
     pub surface: Surface,
+    /// Local defects of the rail added to it (docs/THEORY.md §4.3).
+    pub defects: Vec<Defect>,
     /// g, m/s².
     pub gravity: f64,
     /// End of the simulated window, s.
@@ -333,16 +344,30 @@ impl DynamicModel {
         };
         let g = scenario.analysis.gravity;
         let mut contacts = Vec::new();
-        let vehicles = scenario
-            .vehicles()
+        let placed = scenario.vehicles();
+        let vehicles: Vec<VehicleSystem> = placed
             .iter()
             .enumerate()
             .map(|(k, p)| {
                 let model = p.spec.model();
                 let d = model.dynamics(g);
-                VehicleSystem::new(k, p.offset, &d, g, model.highest_frequency(), &mut contacts)
+                VehicleSystem::new(
+                    k,
+                    p.offset,
+                    &d,
+                    g,
+                    model.highest_frequency(g),
+                    &mut contacts,
+                )
             })
             .collect();
+        for (v, p) in vehicles.iter().zip(&placed) {
+            if let Some(flat) = p.flat
+                && let Some(&c) = v.contacts.get(flat.axle)
+            {
+                contacts[c].flat = Some(flat);
+            }
+        }
         Ok(DynamicModel {
             method,
             span_table: span_table(&basis, SPAN_POINTS),
@@ -353,6 +378,7 @@ impl DynamicModel {
             contacts,
             transit: scenario.transit,
             surface,
+            defects: scenario.track.defects.clone(),
             gravity: g,
             duration: scenario.duration(),
         })
@@ -380,10 +406,29 @@ impl DynamicModel {
 
     /// (r, ṙ) under contact `c` at t: the irregularity and its rate
     /// r′(x_c) ẋ_v (docs/THEORY.md §4.1).
+    /// Defects and a wheel flat add their r and r′ (docs/THEORY.md §4.3).
     pub fn irregularity(&self, contact: usize, t: f64) -> (f64, f64) {
         let (x, v, _) = self.transit.motion(t);
-        let (r, slope) = self.surface.at(x - self.contacts[contact].offset);
+        let at = x - self.contacts[contact].offset;
+        let (mut r, mut slope) = self.surface.at(at);
+        for d in &self.defects {
+            let (dr, ds) = d.at(at);
+            r += dr;
+            slope += ds;
+        }
+        if let Some(f) = &self.contacts[contact].flat {
+            let (dr, ds) = f.at(at);
+            r += dr;
+            slope += ds;
+        }
         (r, slope * v)
+    }
+
+    /// True when some contact follows the Hertz law (and may lift).
+    pub fn has_hertz(&self) -> bool {
+        self.contacts
+            .iter()
+            .any(|c| c.spring.as_ref().is_some_and(|s| s.hertz.is_some()))
     }
 
     /// Υ_c(t): 1 while 0 ≤ x_c(t) ≤ L.

@@ -545,6 +545,7 @@ impl Stepper for ReferenceStepper<'_> {
                 in_contact: contact[c],
                 displacement: rail[c % 64].0,
                 force: if contact[c] { spring_force(c) } else { 0.0 },
+                load: spring_force(c),
             };
         }
         for (v, sys) in model.vehicles.iter().enumerate() {

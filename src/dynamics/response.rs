@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::envelope::SpanEnvelope;
+use super::flight::FlightTracker;
 use super::model::DynamicModel;
 use super::peak::PeakTracker;
 use super::stepper::Sample;
@@ -59,6 +60,9 @@ pub struct History {
     pub contact_displacements: Vec<f64>,
     /// Every contact's force on the rail, N (0 off the span).
     pub contact_forces: Vec<f64>,
+    /// Every contact's force on or off the span (there, on the rigid
+    /// ground), N: what its wheel feels.
+    pub contact_loads: Vec<f64>,
     /// Every vehicle's body acceleration, m/s² (0 for a moving force) (time × vehicle).
     pub body_accelerations: Vec<f64>,
     /// t, s.
@@ -142,6 +146,8 @@ pub struct Recorder<'a> {
     owned: Vec<Vec<usize>>,
     /// Each contact's force range while on the span.
     forces: Vec<ForceRange>,
+    /// Each Hertz contact's flights, on the span or off it (None: linear).
+    flights: Vec<Option<FlightTracker>>,
     /// Histories, when asked for.
     pub history: Option<History>,
 }
@@ -170,6 +176,7 @@ impl<'a> Recorder<'a> {
             contact_positions: Vec::with_capacity(n * nc),
             contact_displacements: Vec::with_capacity(n * nc),
             contact_forces: Vec::with_capacity(n * nc),
+            contact_loads: Vec::with_capacity(n * nc),
             body_accelerations: Vec::with_capacity(n * nv),
             time: Vec::with_capacity(n),
             position: Vec::with_capacity(n),
@@ -195,6 +202,16 @@ impl<'a> Recorder<'a> {
             fronts: model.vehicles.iter().map(|v| v.contacts[0]).collect(),
             owned: model.vehicles.iter().map(|v| v.contacts.clone()).collect(),
             forces: vec![ForceRange::default(); nc],
+            flights: model
+                .vehicles
+                .iter()
+                .flat_map(|v| {
+                    v.contacts.iter().enumerate().map(|(local, &c)| {
+                        let hertz = model.contacts[c].spring.as_ref().and_then(|s| s.hertz);
+                        hertz.map(|_| FlightTracker::new(local))
+                    })
+                })
+                .collect(),
             history,
         }
     }
@@ -217,6 +234,7 @@ impl<'a> Recorder<'a> {
                 h.contact_positions.push(c.position);
                 h.contact_displacements.push(c.displacement);
                 h.contact_forces.push(c.force);
+                h.contact_loads.push(c.load);
             }
             for v in &sample.vehicles {
                 h.body_accelerations.push(v.acceleration.unwrap_or(0.0));
@@ -253,6 +271,11 @@ impl<'a> Recorder<'a> {
                 range.push(t, c.position, c.force);
             } else {
                 tracker.gap();
+            }
+        }
+        for (c, flight) in sample.contacts.iter().zip(&mut self.flights) {
+            if let Some(f) = flight {
+                f.push(t, c.position, c.load);
             }
         }
         for ((v, tracker), &front) in sample
@@ -326,7 +349,15 @@ impl Recorder<'_> {
                     .iter()
                     .map(|&c| self.contacts[c].peak)
                     .fold(0.0, f64::max);
-                VehiclePeaks::of(has_body.then_some(body.peak), displacement, &ranges)
+                let mut peaks =
+                    VehiclePeaks::of(has_body.then_some(body.peak), displacement, &ranges);
+                for &c in own {
+                    if let Some(mut f) = self.flights[c] {
+                        f.finish_landing();
+                        peaks.wheels.push(f.report);
+                    }
+                }
+                peaks
             })
             .collect();
         let peaks = Peaks {

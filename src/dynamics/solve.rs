@@ -186,7 +186,7 @@ fn run_fixed(
 fn per_vehicle(scenario: &Scenario, out: &mut ScenarioRun) {
     let placed = scenario.vehicles();
     let pick =
-        |r: &Option<RunResult>, k: usize| r.as_ref().and_then(|r| r.vehicles.get(k).copied());
+        |r: &Option<RunResult>, k: usize| r.as_ref().and_then(|r| r.vehicles.get(k).cloned());
     let report = &mut out.report;
     report.vehicles = placed
         .iter()
@@ -228,15 +228,31 @@ fn per_vehicle(scenario: &Scenario, out: &mut ScenarioRun) {
     report.warnings.clear();
     for v in &report.vehicles {
         for (method, peaks) in [("exact", &v.exact), ("MSE", &v.mse)] {
-            if let Some(lift) = peaks.and_then(|p| p.lift) {
+            if let Some(lift) = peaks.as_ref().and_then(|p| p.lift) {
                 report.warnings.push(format!(
-                    "{} ({}), contact {} from the front: its force on the rail falls to {:.4e} N at t = {:.4} s, x = {:.4} m ({method}): the wheel would lift there; the model is linear and keeps it in contact, so what follows assumes contact",
+                    "{} ({}), contact {} from the front: its force on the rail falls to {:.4e} N at t = {:.4} s, x = {:.4} m ({method}): the wheel would lift there; the linear contact keeps it on the rail, so what follows assumes contact (contact = \"hertz\" lets it lift)",
                     v.name,
                     v.kind,
                     lift.contact + 1,
                     lift.force,
                     lift.time,
                     lift.position
+                ));
+            }
+            for w in peaks.iter().flat_map(|p| &p.wheels) {
+                let Some([t, x]) = w.first_lift_off else {
+                    continue;
+                };
+                report.warnings.push(format!(
+                    "{} ({}), contact {} from the front: the wheel leaves the rail {} time(s), first at t = {t:.4} s, x = {x:.4} m, {:.3} ms in the air in all ({method}){}",
+                    v.name,
+                    v.kind,
+                    w.contact + 1,
+                    w.lift_offs,
+                    1e3 * w.time_in_air_s,
+                    w.largest_landing_force_n
+                        .map(|f| format!("; it lands with up to {f:.4e} N"))
+                        .unwrap_or_default()
                 ));
             }
         }

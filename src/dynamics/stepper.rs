@@ -14,6 +14,8 @@ pub struct ContactSample {
     pub displacement: f64,
     /// Force the contact puts on the rail (its spring's, or m g), N; 0 off the span.
     pub force: f64,
+    /// The same force on or off the span (off it, on the rigid ground), N.
+    pub load: f64,
 }
 
 /// One vehicle at one instant.

@@ -1,10 +1,13 @@
 //! Per-vehicle peaks: each vehicle's body acceleration, the rail's
 //! displacement under its contacts, the range of its contact forces, and
 //! the first instant one of its contacts would pull on the rail (a force
-//! below zero: the wheel would lift; the model is linear and keeps it in
-//! contact, docs/THEORY.md §4.3).
+//! below zero: on a linear contact the wheel would lift, and the spring
+//! keeps it in contact, docs/THEORY.md §4.3), and on Hertz contacts each
+//! wheel's flights (`flight.rs`).
 
 use serde::{Deserialize, Serialize};
+
+use super::flight::WheelFlight;
 
 /// Where and when a contact force first fell below zero.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -19,8 +22,8 @@ pub struct Lift {
     pub force: f64,
 }
 
-/// One vehicle's peaks over a run (on-span samples only).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+/// One vehicle's peaks over a run (on-span samples only; flights anywhere).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct VehiclePeaks {
     /// max |absolute acceleration| of its body while on the span, m/s²
     /// (None for a moving force).
@@ -34,6 +37,9 @@ pub struct VehiclePeaks {
     pub contact_force_max: Option<f64>,
     /// The first instant a contact force fell below zero, if it did.
     pub lift: Option<Lift>,
+    /// Each Hertz wheel's time in the air and landings (none on linear contacts).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub wheels: Vec<WheelFlight>,
 }
 
 /// The running force range of one contact.
@@ -86,6 +92,7 @@ impl VehiclePeaks {
             contact_force_min: lo,
             contact_force_max: hi,
             lift,
+            wheels: Vec::new(),
         }
     }
 }

@@ -5,13 +5,14 @@
 //! its member in the serde struct of [`Scenario`]).
 
 use super::analysis::DEFAULT_MODES;
+use super::defect::{Defect, DefectKind, MAX_DEFECTS};
 use super::foundation::MaxwellBranch;
 use super::irregularity::{IrregularityKind, ProfileError};
 use super::limits::{MAX_BRANCHES, MAX_MODES, MAX_SPEED, MAX_VEHICLES};
 use super::psd::Spectrum;
 use super::scenario::{Boundary, Scenario, TrailingVehicle, Vehicle, VehicleKind};
-use super::vehicle::ModelKind;
 use super::vehicle::VehicleEntry;
+use super::vehicle::{ContactLaw, ModelKind};
 use crate::error::{Error, Result};
 
 /// A field's value as read or written.
@@ -310,6 +311,18 @@ fn model_kind_names() -> Vec<&'static str> {
     ModelKind::ALL.iter().map(|k| k.name()).collect()
 }
 
+fn contact_law_names() -> Vec<&'static str> {
+    ContactLaw::ALL.iter().map(|k| k.name()).collect()
+}
+
+fn defect_kind_names() -> Vec<&'static str> {
+    DefectKind::ALL.iter().map(|k| k.name()).collect()
+}
+
+fn is_dip(s: &Scenario, k: usize) -> bool {
+    s.track.defects[k].kind == DefectKind::Dip
+}
+
 fn irregularity_names() -> Vec<&'static str> {
     IrregularityKind::ALL.iter().map(|k| k.name()).collect()
 }
@@ -421,6 +434,27 @@ pub static VEHICLES: List = List {
     },
     remove: |s, k| {
         s.vehicles.remove(k);
+    },
+};
+
+/// `[[track.defects]]`.
+pub static DEFECTS: List = List {
+    path: "track.defects",
+    what: "track defects",
+    max: MAX_DEFECTS,
+    len: |s| s.track.defects.len(),
+    group: Some(|k| format!("track.defects[{k}]")),
+    add: |s| {
+        let next = s.track.defects.last().copied().unwrap_or(Defect {
+            kind: DefectKind::Dip,
+            depth: 1e-3,
+            length: 1.0,
+            position: 0.5 * s.beam.length,
+        });
+        s.track.defects.push(next);
+    },
+    remove: |s, k| {
+        s.track.defects.remove(k);
     },
 };
 
@@ -537,6 +571,13 @@ field!(ENTRY_STIFFNESS: "vehicles[].stiffness", "vehicle", "", "primary stiffnes
 field!(ENTRY_DAMPING: "vehicles[].damping", "vehicle", "", "primary damping", "N s/m", "bogie, car: per axle", NonNegative, uses!("damping"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].damping));
 field!(ENTRY_WHEEL_MASS: "vehicles[].wheel_mass", "vehicle", "", "wheel mass", "kg", "per axle, unsprung; 0: none", NonNegative, uses!("wheel_mass"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].wheel_mass));
 field!(ENTRY_CONTACT_STIFFNESS: "vehicles[].contact_stiffness", "vehicle", "", "contact stiffness", "N/m", "linearised wheel-rail Hertz spring, with wheels", Positive, uses!("contact_stiffness"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].contact_stiffness));
+field!(ENTRY_CONTACT: "vehicles[].contact", "vehicle", "", "contact law", "", "with wheels: linear (a spring that holds) or hertz (F = C_H δ^1.5, may lift)", Allowed::AnyText, uses!("contact"), None, Some(&VEHICLES), choice!(contact_law_names, ContactLaw::parse, |s, k| s.vehicles[k].contact));
+field!(ENTRY_HERTZ_CONSTANT: "vehicles[].hertz_constant", "vehicle", "C_H", "Hertz constant", "N/m^1.5", "hertz: F = C_H δ^1.5 (about 1e11 for a 0.46 m wheel on UIC60)", Positive, uses!("hertz_constant"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].hertz_constant));
+field!(ENTRY_FLAT_LENGTH: "vehicles[].flat_length", "vehicle", "", "wheel flat length", "m", "a flat on one wheel; 0: none", NonNegative, uses!("flat_length"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_length));
+field!(ENTRY_FLAT_DEPTH: "vehicles[].flat_depth", "vehicle", "", "wheel flat depth", "m", "0: ℓ²/(16 R), a rounded flat", NonNegative, uses!("flat_depth"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_depth));
+field!(ENTRY_FLAT_AXLE: "vehicles[].flat_axle", "vehicle", "", "wheel flat axle", "", "0: the front axle", Allowed::Whole(0, 3), uses!("flat_axle"), None, Some(&VEHICLES), Access::Number { get: |s, k| s.vehicles[k].flat_axle as f64, set: |s, k, v| s.vehicles[k].flat_axle = v as usize });
+field!(ENTRY_FLAT_POSITION: "vehicles[].flat_position", "vehicle", "", "wheel flat position", "m", "x where one impact begins; they repeat every 2πR", Allowed::Finite, uses!("flat_position"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_position));
+field!(ENTRY_WHEEL_RADIUS: "vehicles[].wheel_radius", "vehicle", "R", "wheel radius", "m", "rolling radius", Positive, uses!("wheel_radius"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].wheel_radius));
 field!(ENTRY_BOGIE_MASS: "vehicles[].bogie_mass", "vehicle", "", "bogie mass", "kg", "car: each bogie frame", Positive, uses!("bogie_mass"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_mass));
 field!(ENTRY_BOGIE_PITCH_INERTIA: "vehicles[].bogie_pitch_inertia", "vehicle", "", "bogie pitch inertia", "kg m²", "car: each bogie frame", Positive, uses!("bogie_pitch_inertia"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_pitch_inertia));
 field!(ENTRY_BOGIE_SPACING: "vehicles[].bogie_spacing", "vehicle", "", "bogie spacing", "m", "car: between the bogie centres", Positive, uses!("bogie_spacing"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_spacing));
@@ -557,12 +598,16 @@ field!(MODES_TOLERANCE: "analysis.modes_tolerance", "analysis", "", "modes toler
 field!(RTOL: "analysis.rtol", "analysis", "", "time-step tolerance", "", "relative error of the peaks the fast scheme's step aims at", Allowed::Tolerance, None, None, None, real!(|s, _k| s.analysis.rtol));
 field!(GRAVITY: "analysis.gravity", "analysis", "g", "gravity", "m/s²", "", Positive, None, None, None, real!(|s, _k| s.analysis.gravity));
 field!(TAIL: "analysis.tail", "analysis", "", "tail after exit", "s", "free vibration after the last vehicle leaves", NonNegative, None, None, None, real!(|s, _k| s.analysis.tail));
+field!(DEFECT_KIND: "track.defects[].kind", "track", "", "defect", "", "dip or step", Allowed::AnyText, None, None, Some(&DEFECTS), choice!(defect_kind_names, DefectKind::parse, |s, k| s.track.defects[k].kind));
+field!(DEFECT_DEPTH: "track.defects[].depth", "track", "", "defect depth", "m", "how far the rail is lower (dip: at its bottom; step: after it)", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].depth));
+field!(DEFECT_LENGTH: "track.defects[].length", "track", "", "defect length", "m", "dip: r = (d/2)(1 − cos 2π(x − x0)/ℓ)", Positive, Some(is_dip), None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].length));
+field!(DEFECT_POSITION: "track.defects[].position", "track", "", "defect position", "m", "x0, where it begins, from the left end", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].position));
 field!(MAX_STEP: "analysis.max_step", "analysis", "", "max time step", "s", "cap on the time step; none: the step rule alone", Positive, None, None, None, Access::Optional { get: |s| s.analysis.max_step, set: |s, v| s.analysis.max_step = v });
 field!(NAME: "name", "scenario", "", "name", "", "", Allowed::NonEmpty, None, None, None, Access::Text { get: |s| s.name.clone(), set: |s, v| s.name = v });
 field!(DESCRIPTION: "description", "scenario", "", "description", "", "", Allowed::AnyText, None, None, None, Access::Text { get: |s| s.description.clone(), set: |s, v| s.description = v });
 
 /// Every field, in the order the form shows them.
-pub static ALL: [&Field; 54] = [
+pub static ALL: [&Field; 65] = [
     &BEAM_DENSITY,
     &BEAM_YOUNGS_MODULUS,
     &BEAM_AREA,
@@ -594,6 +639,13 @@ pub static ALL: [&Field; 54] = [
     &ENTRY_DAMPING,
     &ENTRY_WHEEL_MASS,
     &ENTRY_CONTACT_STIFFNESS,
+    &ENTRY_CONTACT,
+    &ENTRY_HERTZ_CONSTANT,
+    &ENTRY_FLAT_LENGTH,
+    &ENTRY_FLAT_DEPTH,
+    &ENTRY_FLAT_AXLE,
+    &ENTRY_FLAT_POSITION,
+    &ENTRY_WHEEL_RADIUS,
     &ENTRY_BOGIE_MASS,
     &ENTRY_BOGIE_PITCH_INERTIA,
     &ENTRY_BOGIE_SPACING,
@@ -617,10 +669,14 @@ pub static ALL: [&Field; 54] = [
     &IRREGULARITY_SEED,
     &IRREGULARITY_MIN_WAVELENGTH,
     &IRREGULARITY_MAX_WAVELENGTH,
+    &DEFECT_KIND,
+    &DEFECT_DEPTH,
+    &DEFECT_LENGTH,
+    &DEFECT_POSITION,
 ];
 
 /// The lists of the table, in order.
-pub static LISTS: [&List; 3] = [&BRANCHES, &TRAILING, &VEHICLES];
+pub static LISTS: [&List; 4] = [&BRANCHES, &TRAILING, &VEHICLES, &DEFECTS];
 
 /// A field of a scenario at an index (0 for fields outside lists).
 #[derive(Clone, Copy)]

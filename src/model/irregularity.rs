@@ -14,6 +14,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::defect::Defect;
+
 use crate::model::named::named_options;
 
 use super::psd::{Band, Spectrum, draw};
@@ -83,12 +85,15 @@ pub struct Track {
     /// The irregularity (none: a smooth rail).
     #[serde(default)]
     pub irregularity: Irregularity,
+    /// Local defects on top of it (`defect.rs`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub defects: Vec<Defect>,
 }
 
 impl Track {
-    /// True for a smooth rail.
+    /// True for a smooth rail without defects.
     pub fn is_smooth(&self) -> bool {
-        self.irregularity.kind == IrregularityKind::None
+        self.irregularity.kind == IrregularityKind::None && self.defects.is_empty()
     }
 }
 

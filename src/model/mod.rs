@@ -5,6 +5,7 @@
 //! but the error type.
 
 pub mod analysis;
+pub mod defect;
 #[rustfmt::skip::macros(field, real, choice)]
 pub mod fields;
 pub mod fit;

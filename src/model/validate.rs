@@ -82,6 +82,18 @@ impl Scenario {
             .iter()
             .map(|p| p.spec.model().dynamics(g).contacts.len())
             .sum();
+        let lead = placed.len() - self.vehicles.len();
+        for (k, entry) in self.vehicles.iter().enumerate() {
+            let axles = placed[lead + k].spec.model().dynamics(g).contacts.len();
+            if let Some((name, allowed)) = entry.check_wheels(axles) {
+                let key = fields::vehicle_field(self, lead + k, name);
+                let value = match key.field.access {
+                    fields::Access::Choice { get, .. } => get(self, key.index).to_string(),
+                    _ => format!("{}", key.number(self).unwrap_or(f64::NAN)),
+                };
+                return Err(Error::invalid(key.key(), value, allowed));
+            }
+        }
         if contacts > MAX_CONTACTS {
             return Err(Error::invalid(
                 fields::VEHICLES.path,

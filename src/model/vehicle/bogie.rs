@@ -60,6 +60,7 @@ impl Bogie {
                     attach,
                     stiffness: self.stiffness,
                     damping: self.damping,
+                    hertz: None,
                 },
             }
         };
@@ -68,14 +69,17 @@ impl Bogie {
 }
 
 impl VehicleModel for Bogie {
-    fn dynamics(&self, _gravity: f64) -> VehicleDynamics {
-        self.wheels.under(VehicleDynamics {
-            dofs: self.dofs().to_vec(),
-            stiffness: vec![0.0; 4],
-            damping: vec![0.0; 4],
-            contacts: self.axles(2, 0, 0.0).to_vec(),
-            body: Some(0),
-        })
+    fn dynamics(&self, gravity: f64) -> VehicleDynamics {
+        self.wheels.under(
+            VehicleDynamics {
+                dofs: self.dofs().to_vec(),
+                stiffness: vec![0.0; 4],
+                damping: vec![0.0; 4],
+                contacts: self.axles(2, 0, 0.0).to_vec(),
+                body: Some(0),
+            },
+            gravity,
+        )
     }
 
     fn check(&self, gravity: f64) -> Option<(&'static str, String)> {

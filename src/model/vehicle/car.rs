@@ -33,7 +33,7 @@ pub struct Car {
 const DOFS: usize = 6;
 
 impl VehicleModel for Car {
-    fn dynamics(&self, _gravity: f64) -> VehicleDynamics {
+    fn dynamics(&self, gravity: f64) -> VehicleDynamics {
         let [bounce, pitch] = self.bogie.dofs();
         let mut dofs = bounce_and_pitch(self.mass, self.pitch_inertia).to_vec();
         dofs.extend([bounce, pitch, bounce, pitch]);
@@ -55,13 +55,16 @@ impl VehicleModel for Car {
         }
         let mut contacts = self.bogie.axles(DOFS, 2, 0.0).to_vec();
         contacts.extend(self.bogie.axles(DOFS, 4, self.bogie_spacing));
-        self.bogie.wheels.under(VehicleDynamics {
-            dofs,
-            stiffness,
-            damping,
-            contacts,
-            body: Some(0),
-        })
+        self.bogie.wheels.under(
+            VehicleDynamics {
+                dofs,
+                stiffness,
+                damping,
+                contacts,
+                body: Some(0),
+            },
+            gravity,
+        )
     }
 
     fn check(&self, gravity: f64) -> Option<(&'static str, String)> {
@@ -98,6 +101,7 @@ mod tests {
                 wheels: Wheels {
                     mass: 906.5,
                     contact_stiffness: 1.5e9,
+                    ..Wheels::default()
                 },
             },
         }

@@ -34,6 +34,10 @@ pub enum Coupling {
         stiffness: f64,
         /// c, N s/m.
         damping: f64,
+        /// Some(C_H): a wheel's Hertz contact F = C_H max(δ, 0)^{3/2}
+        /// (`contact.rs`); `stiffness` is then its secant at the static load
+        /// and `damping` 0.
+        hertz: Option<f64>,
     },
 }
 
@@ -75,31 +79,43 @@ impl VehicleDynamics {
         self.dofs.is_empty()
     }
 
-    /// K_tot = K + Σ_c k_c a_c a_cᵀ: the stiffness on rigid ground.
+    /// K_tot = K + Σ_c k_c a_c a_cᵀ: the stiffness on rigid ground (with a
+    /// Hertz contact's secant k: what holds the static weight).
     pub fn rigid_ground_stiffness(&self) -> DMatrix<f64> {
+        self.ground_stiffness(false)
+    }
+
+    /// K_tot with each Hertz contact's secant (`tangent` false) or tangent
+    /// (3/2 of it, true: what small vibrations about the rest state feel).
+    fn ground_stiffness(&self, tangent: bool) -> DMatrix<f64> {
         let n = self.len();
         let mut k = DMatrix::from_row_slice(n, n, &self.stiffness);
         for c in &self.contacts {
             if let Coupling::Spring {
-                attach, stiffness, ..
+                attach,
+                stiffness,
+                hertz,
+                ..
             } = &c.coupling
             {
                 let a = DVector::from_column_slice(attach);
-                k += &a * a.transpose() * *stiffness;
+                let factor = if tangent && hertz.is_some() { 1.5 } else { 1.0 };
+                k += &a * a.transpose() * (*stiffness * factor);
             }
         }
         k
     }
 
     /// The natural frequencies on rigid ground, rad/s, lowest first:
-    /// ω² the eigenvalues of M^{-1/2} K_tot M^{-1/2}. None when one is not
-    /// a finite positive number (a mechanism or an overflow).
+    /// ω² the eigenvalues of M^{-1/2} K_tot M^{-1/2} (Hertz contacts at their
+    /// tangent stiffness about the rest state). None when one is not a
+    /// finite positive number (a mechanism or an overflow).
     pub fn rigid_ground_frequencies(&self) -> Option<Vec<f64>> {
         let n = self.len();
         if n == 0 {
             return Some(Vec::new());
         }
-        let k = self.rigid_ground_stiffness();
+        let k = self.ground_stiffness(true);
         let inv_sqrt: Vec<f64> = self.dofs.iter().map(|d| 1.0 / d.mass.sqrt()).collect();
         let a = DMatrix::from_fn(n, n, |r, c| k[(r, c)] * inv_sqrt[r] * inv_sqrt[c]);
         if a.iter().any(|v| !v.is_finite()) {
@@ -158,10 +174,11 @@ pub trait VehicleModel {
     /// The linear system; `gravity` (m/s²) sets the loads of force contacts.
     fn dynamics(&self, gravity: f64) -> VehicleDynamics;
 
-    /// The highest natural frequency on rigid ground, rad/s (0 without DOFs):
-    /// what the time step must resolve.
-    fn highest_frequency(&self) -> f64 {
-        self.dynamics(1.0)
+    /// The highest natural frequency on rigid ground under `gravity` (m/s²;
+    /// a Hertz contact stiffens with its load), rad/s (0 without DOFs): what
+    /// the time step must resolve.
+    fn highest_frequency(&self, gravity: f64) -> f64 {
+        self.dynamics(gravity)
             .rigid_ground_frequencies()
             .and_then(|w| w.last().copied())
             .unwrap_or(0.0)

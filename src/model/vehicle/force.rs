@@ -27,7 +27,7 @@ impl VehicleModel for Force {
         }
     }
 
-    fn highest_frequency(&self) -> f64 {
+    fn highest_frequency(&self, _gravity: f64) -> f64 {
         0.0
     }
 

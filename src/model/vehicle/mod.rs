@@ -14,8 +14,10 @@
 
 mod bogie;
 mod car;
+mod contact;
 mod dynamics;
 mod entry;
+mod flat;
 mod force;
 mod kind;
 mod oscillator;
@@ -23,8 +25,10 @@ mod wheel;
 
 pub use bogie::Bogie;
 pub use car::Car;
+pub use contact::{ContactLaw, hertz_force, hertz_secant_stiffness};
 pub use dynamics::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, check_stands};
 pub use entry::VehicleEntry;
+pub use flat::{STANDARD_WHEEL_RADIUS, WheelFlat};
 pub use force::Force;
 pub use kind::{ModelKind, VehicleSpec};
 pub use oscillator::Oscillator;

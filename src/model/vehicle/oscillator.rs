@@ -31,30 +31,34 @@ impl Oscillator {
 }
 
 impl VehicleModel for Oscillator {
-    fn dynamics(&self, _gravity: f64) -> VehicleDynamics {
-        self.wheels.under(VehicleDynamics {
-            dofs: vec![Dof {
-                name: "bounce",
-                mass: self.mass,
-                translates: true,
-            }],
-            stiffness: vec![0.0],
-            damping: vec![0.0],
-            contacts: vec![Contact {
-                offset: 0.0,
-                coupling: Coupling::Spring {
-                    attach: vec![1.0],
-                    stiffness: self.stiffness(),
-                    damping: self.damping(),
-                },
-            }],
-            body: Some(0),
-        })
+    fn dynamics(&self, gravity: f64) -> VehicleDynamics {
+        self.wheels.under(
+            VehicleDynamics {
+                dofs: vec![Dof {
+                    name: "bounce",
+                    mass: self.mass,
+                    translates: true,
+                }],
+                stiffness: vec![0.0],
+                damping: vec![0.0],
+                contacts: vec![Contact {
+                    offset: 0.0,
+                    coupling: Coupling::Spring {
+                        attach: vec![1.0],
+                        stiffness: self.stiffness(),
+                        damping: self.damping(),
+                        hertz: None,
+                    },
+                }],
+                body: Some(0),
+            },
+            gravity,
+        )
     }
 
-    fn highest_frequency(&self) -> f64 {
+    fn highest_frequency(&self, gravity: f64) -> f64 {
         if self.wheels.present() {
-            self.dynamics(1.0)
+            self.dynamics(gravity)
                 .rigid_ground_frequencies()
                 .and_then(|w| w.last().copied())
                 .unwrap_or(0.0)

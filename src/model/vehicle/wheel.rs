@@ -1,11 +1,13 @@
 //! Unsprung wheels (docs/THEORY.md §4): a wheel of mass m_w under each
-//! suspension, one more DOF w, riding the rail on a linearised Hertz
-//! contact spring k_H. The suspension (k, c) then acts between the vehicle
-//! point aᵀy and the wheel, and the contact force on the rail is
-//!   F = k_H (w − u − r),
-//! so m_w ẅ = m_w g + k (aᵀy − w) + c (aᵀẏ − ẇ) − F. The model is linear:
-//! F < 0 would be a wheel lifting off, which it does not model.
+//! suspension, one more DOF w, riding the rail on a contact spring. The
+//! suspension (k, c) then acts between the vehicle point aᵀy and the wheel,
+//! and the contact force on the rail is F(δ), δ = w − u − r, so
+//!   m_w ẅ = m_w g + k (aᵀy − w) + c (aᵀẏ − ẇ) − F.
+//! With the linear law F = k_H δ (F < 0 is a wheel that would lift; the
+//! spring holds it); with the Hertz law F = C_H max(δ, 0)^{3/2} and the wheel
+//! flies where δ ≤ 0 (`contact.rs`).
 
+use super::contact::{ContactLaw, hertz_secant_stiffness};
 use super::dynamics::{Contact, Coupling, Dof, VehicleDynamics};
 
 /// The name of a wheel's DOF.
@@ -16,8 +18,12 @@ pub const WHEEL: &str = "wheel";
 pub struct Wheels {
     /// m_w, kg per wheel (0: no wheels, the suspension rides the rail).
     pub mass: f64,
-    /// k_H, N/m: the linearised wheel-rail contact stiffness.
+    /// k_H, N/m: the linear law's contact stiffness.
     pub contact_stiffness: f64,
+    /// The contact law.
+    pub law: ContactLaw,
+    /// C_H, N/m^{3/2}: the Hertz law's constant.
+    pub hertz_constant: f64,
 }
 
 impl Wheels {
@@ -28,11 +34,54 @@ impl Wheels {
 
     /// `d` with a wheel DOF under each spring contact: the spring's
     /// K += k (a − e_w)(a − e_w)ᵀ, C += c (a − e_w)(a − e_w)ᵀ, and the
-    /// contact becomes the Hertz spring k_H on e_w. Unchanged without wheels.
-    pub fn under(&self, d: VehicleDynamics) -> VehicleDynamics {
+    /// contact becomes the contact spring on e_w (for the Hertz law, its
+    /// secant stiffness C_H^{2/3} W^{1/3} at the wheel's static load W under
+    /// `gravity`, so the rest state is the law's). Unchanged without wheels.
+    pub fn under(&self, d: VehicleDynamics, gravity: f64) -> VehicleDynamics {
         if !self.present() {
             return d;
         }
+        let linear = self.with_contact(d, gravity);
+        if self.law.is_linear() {
+            return linear;
+        }
+        // The wheels' static loads do not depend on the contact stiffness for
+        // a statically determinate vehicle; a few passes settle the others.
+        let mut loads = linear.static_loads(gravity);
+        let mut hertz = linear;
+        for _ in 0..4 {
+            for (c, w) in hertz.contacts.iter_mut().zip(&loads) {
+                if let Coupling::Spring {
+                    stiffness, hertz, ..
+                } = &mut c.coupling
+                    && hertz.is_some()
+                {
+                    *stiffness = hertz_secant_stiffness(self.hertz_constant, *w);
+                }
+            }
+            let next = hertz.static_loads(gravity);
+            let settled = next
+                .iter()
+                .zip(&loads)
+                .all(|(a, b)| (a - b).abs() <= 1e-12 * a.abs().max(b.abs()));
+            loads = next;
+            if settled {
+                break;
+            }
+        }
+        hertz
+    }
+
+    /// `d` with the wheels on their contact springs: k_H, or for the Hertz
+    /// law (marked `hertz: Some(C_H)`) a first guess, its secant at the
+    /// wheel's own weight.
+    fn with_contact(&self, d: VehicleDynamics, gravity: f64) -> VehicleDynamics {
+        let hertz_mark = (!self.law.is_linear()).then_some(self.hertz_constant);
+        let contact_stiffness = if self.law.is_linear() {
+            self.contact_stiffness
+        } else {
+            hertz_secant_stiffness(self.hertz_constant, self.mass * gravity)
+        };
         let springs = d
             .contacts
             .iter()
@@ -55,6 +104,7 @@ impl Wheels {
                 attach,
                 stiffness: k,
                 damping: cd,
+                ..
             } = &contact.coupling
             else {
                 contacts.push(contact.clone());
@@ -81,8 +131,9 @@ impl Wheels {
                 offset: contact.offset,
                 coupling: Coupling::Spring {
                     attach: on_wheel,
-                    stiffness: self.contact_stiffness,
+                    stiffness: contact_stiffness,
                     damping: 0.0,
+                    hertz: hertz_mark,
                 },
             });
         }
@@ -116,6 +167,7 @@ mod tests {
             wheels: Wheels {
                 mass: mw,
                 contact_stiffness: kh,
+                ..Wheels::default()
             },
         };
         let d = o.dynamics(9.81);

@@ -1,0 +1,98 @@
+//! Local defects of the rail's surface, `[[track.defects]]`, added to the
+//! irregularity r(x) under every wheel (positive down, like u; docs/THEORY.md §4.3):
+//! - `dip`: a dipped joint or a local settlement of depth d over a length ℓ
+//!   from x_0, r = (d/2)(1 − cos(2π (x − x_0)/ℓ)) on [x_0, x_0 + ℓ];
+//! - `step`: the rail level drops by d at x_0 (a stepped joint; d < 0 rises),
+//!   r = d for x ≥ x_0.
+
+use serde::{Deserialize, Serialize};
+
+use super::named::named_options;
+
+/// The most `[[track.defects]]` a scenario may have.
+pub const MAX_DEFECTS: usize = 32;
+
+/// The shapes of a defect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DefectKind {
+    /// A cosine dip.
+    #[default]
+    Dip,
+    /// A step in the rail level.
+    Step,
+}
+
+named_options!(DefectKind { Dip => "dip", Step => "step" });
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+/// One item of `[[track.defects]]`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Defect {
+    /// Its shape.
+    pub kind: DefectKind,
+    /// d, m: how far the rail is lower at the dip's bottom or after the step.
+    pub depth: f64,
+    /// ℓ, m: the dip's length (a step has none).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub length: f64,
+    /// x_0, m from the beam's left end: where it begins.
+    pub position: f64,
+}
+
+impl Defect {
+    /// (r, r′) at x: m and m/m.
+    pub fn at(&self, x: f64) -> (f64, f64) {
+        let s = x - self.position;
+        match self.kind {
+            DefectKind::Dip if (0.0..=self.length).contains(&s) => {
+                let k = 2.0 * std::f64::consts::PI / self.length;
+                let (sin, cos) = (k * s).sin_cos();
+                (0.5 * self.depth * (1.0 - cos), 0.5 * self.depth * k * sin)
+            }
+            DefectKind::Dip => (0.0, 0.0),
+            DefectKind::Step => (if s >= 0.0 { self.depth } else { 0.0 }, 0.0),
+        }
+    }
+
+    /// The wavelength it forces the wheels at, m: a dip's length (a step
+    /// has none: the contact's own frequency sets the step there).
+    pub fn wavelength(&self) -> Option<f64> {
+        (self.kind == DefectKind::Dip).then_some(self.length)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The dip is 0 at both ends, d at its middle, with a slope that is the
+    /// derivative of its value; the step is d after x_0 and 0 before.
+    #[test]
+    fn a_dip_and_a_step_have_their_shapes() {
+        let dip = Defect {
+            kind: DefectKind::Dip,
+            depth: 2e-3,
+            length: 1.0,
+            position: 3.0,
+        };
+        assert_eq!(dip.at(2.9), (0.0, 0.0));
+        assert!(dip.at(3.0).0.abs() < 1e-18 && dip.at(4.0).0.abs() < 1e-15);
+        assert!((dip.at(3.5).0 - 2e-3).abs() < 1e-15);
+        let e = 1e-6;
+        let fd = (dip.at(3.3 + e).0 - dip.at(3.3 - e).0) / (2.0 * e);
+        assert!((fd - dip.at(3.3).1).abs() < 1e-8);
+        let step = Defect {
+            kind: DefectKind::Step,
+            depth: 1e-3,
+            length: 0.0,
+            position: 1.0,
+        };
+        assert_eq!(step.at(0.99), (0.0, 0.0));
+        assert_eq!(step.at(1.0), (1e-3, 0.0));
+    }
+}

@@ -1,0 +1,275 @@
+//! Wheels on the Hertz law, F = C_H max(δ, 0)^{3/2} (docs/THEORY.md §4.3),
+//! checked against mechanics that need no second code: a wheel dropped onto
+//! rigid ground (free fall, then the energy balance of the impact), a slow
+//! roll over a shallow dip, the linear limit of small vibrations, and a
+//! wheel flat that strikes once a revolution.
+
+use railvib::dynamics::{History, RunResult};
+use railvib::model::defect::{Defect, DefectKind};
+use railvib::model::vehicle::{ContactLaw, ModelKind, VehicleEntry};
+use railvib::{Control, Methods, RunOptions, Scenario, Scheme, load_preset, run_scenario};
+use std::f64::consts::PI;
+
+const G: f64 = 9.81;
+const C_H: f64 = 1.0e11;
+
+fn run(s: &Scenario) -> RunResult {
+    let options = RunOptions {
+        scheme: Scheme::Fast,
+        keep_history: true,
+        max_steps: 100_000_000,
+        ..RunOptions::default()
+    };
+    run_scenario(s, Methods::Exact, &options, Control::default())
+        .expect("run")
+        .exact
+        .expect("exact")
+}
+
+/// A light body on a soft spring over a heavy wheel on the Hertz law,
+/// starting `offset` m before the span of the uic60-soft rail.
+fn wheel_on(sprung: f64, frequency: f64, wheel: f64, offset: f64) -> Scenario {
+    let mut s = load_preset("bogie").expect("preset");
+    s.vehicles[0] = VehicleEntry {
+        kind: ModelKind::Oscillator,
+        offset,
+        mass: sprung,
+        frequency,
+        damping_ratio: 0.0,
+        wheel_mass: wheel,
+        contact: ContactLaw::Hertz,
+        hertz_constant: C_H,
+        ..VehicleEntry::default()
+    };
+    s.analysis.modes = 6;
+    s
+}
+
+/// Contact 0's force on or off the span, with the sample times.
+fn loads(h: &History) -> (&[f64], Vec<f64>) {
+    let nc = h.contacts;
+    (
+        &h.time,
+        h.contact_loads.iter().step_by(nc).copied().collect(),
+    )
+}
+
+/// The compression δ at the bottom of an impact at speed v of a mass m
+/// pressed on by a constant force W: m v²/2 + W δ = (2/5) C_H δ^{5/2}
+/// (the work of the Hertz force), by bisection.
+fn impact_compression(m: f64, v: f64, w: f64) -> f64 {
+    let energy = |d: f64| 0.4 * C_H * d.powf(2.5) - w * d - 0.5 * m * v * v;
+    let (mut lo, mut hi) = (0.0, 1e-2);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if energy(mid) > 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The rail level drops by h = 1 mm on the rigid ground before the span:
+/// the wheel (500 kg, with 1 kg on a 4 N/m spring above it) falls freely
+/// from its static compression δ_0 = (W/C_H)^{2/3}, lands after
+/// t_f = sqrt(2 (h − δ_0)/a) at v = a t_f (a = W/m_w, W = (m_w + m_s) g),
+/// and its impact peaks at C_H δ^{3/2} with δ from the energy balance.
+#[test]
+fn a_wheel_dropped_onto_rigid_ground_falls_freely_and_lands_by_the_energy_balance() {
+    let (ms, mw, depth, speed) = (1.0, 500.0, 1e-3, 2.0);
+    let mut s = wheel_on(ms, 2.0, mw, 1.0);
+    s.beam.length = 2.0;
+    s.transit.speed = speed;
+    s.analysis.max_step = Some(1e-5);
+    s.track.defects.push(Defect {
+        kind: DefectKind::Step,
+        depth,
+        length: 0.0,
+        position: -0.9,
+    });
+    let result = run(&s);
+    let h = result.history.as_ref().expect("history");
+    let (time, load) = loads(h);
+    let w = (mw + ms) * G;
+    let d0 = (w / C_H).powf(2.0 / 3.0);
+    let a = w / mw;
+    let t_fall = (2.0 * (depth - d0) / a).sqrt();
+    let v = a * t_fall;
+    let f_peak = C_H * impact_compression(mw, v, w).powf(1.5);
+    let lift = load
+        .iter()
+        .position(|f| *f == 0.0)
+        .expect("the wheel lifts");
+    let land = lift
+        + load[lift..]
+            .iter()
+            .position(|f| *f > 0.0)
+            .expect("it lands");
+    let t_drop = 0.1 / speed;
+    assert!(
+        (time[lift] - t_drop).abs() < 2e-5,
+        "lifts at {}",
+        time[lift]
+    );
+    let flight = time[land] - time[lift];
+    let impact = load[land..]
+        .iter()
+        .take_while(|f| **f > 0.0)
+        .fold(0.0f64, |m, f| m.max(*f));
+    eprintln!(
+        "flight {flight:.6} s (free fall {t_fall:.6} s), impact {impact:.1} N (energy {f_peak:.1} N), static {w:.1} N"
+    );
+    assert!(
+        (flight - t_fall).abs() < 3e-5,
+        "flight {flight} s, free fall {t_fall} s"
+    );
+    assert!(
+        (impact - f_peak).abs() < 5e-3 * f_peak,
+        "impact {impact} N, energy {f_peak} N"
+    );
+    let wheel = &result.vehicles[0].wheels[0];
+    assert!(wheel.lift_offs >= 1);
+    let [t, x] = wheel.first_lift_off.expect("a lift-off");
+    assert!(
+        (t - t_drop).abs() < 2e-5 && (x + 0.9).abs() < 1e-4,
+        "{wheel:?}"
+    );
+    let landing = wheel.largest_landing_force_n.expect("a landing");
+    assert!((landing - f_peak).abs() < 5e-3 * f_peak, "{wheel:?}");
+}
+
+/// At 2 m/s over a 0.5 mm, 2 m dip on the rigid ground before the span the
+/// wheel's vertical acceleration is at most (d/2)(2π v/ℓ)² = 0.01 m/s²: it
+/// never lifts, and its force stays within 1 % of its static load
+/// (m_s + m_w) g all the way.
+#[test]
+fn a_slow_roll_over_a_shallow_dip_keeps_the_static_load() {
+    let (ms, mw, speed) = (4000.0, 500.0, 2.0);
+    let mut s = wheel_on(ms, 8.0, mw, 4.0);
+    s.beam.length = 2.0;
+    s.transit.speed = speed;
+    s.track.defects.push(Defect {
+        kind: DefectKind::Dip,
+        depth: 5e-4,
+        length: 2.0,
+        position: -3.5,
+    });
+    let result = run(&s);
+    let h = result.history.as_ref().unwrap();
+    let (time, load) = loads(h);
+    let w = (ms + mw) * G;
+    let before_span = time.iter().take_while(|t| **t < 4.0 / speed).count();
+    let worst = load[..before_span]
+        .iter()
+        .map(|f| (f - w).abs() / w)
+        .fold(0.0, f64::max);
+    let (d, k) = (5e-4, 2.0 * PI / 2.0);
+    let felt = (ms + mw) * 0.5 * d * k * k * speed * speed / w;
+    eprintln!("largest |F − W| / W = {worst:.2e} (the dip's (m_s + m_w) r̈ / W ≤ {felt:.2e})");
+    assert!(
+        worst < 1e-2,
+        "the force strays {worst:e} of its static load"
+    );
+    assert!(worst > 0.2 * felt, "the dip must be felt ({worst:e})");
+    assert!(result.vehicles[0].wheels.iter().all(|w| w.lift_offs == 0));
+}
+
+/// Small vibrations about the static load W feel the tangent stiffness
+/// k_H = (3/2) C_H^{2/3} W^{1/3}, not the secant W/δ_0: a 0.1 µm step on the
+/// rigid ground sets the wheel ringing at the quarter car's upper frequency,
+/// m m_w ω⁴ − (k m_w + (k + k_H) m) ω² + k k_H = 0 (the secant's is 18 % lower).
+#[test]
+fn small_vibrations_on_the_hertz_law_ring_at_its_tangent_stiffness() {
+    let (ms, mw, omega, speed) = (4000.0, 500.0, 10.0, 2.0);
+    let mut s = wheel_on(ms, omega, mw, 1.0);
+    s.beam.length = 2.0;
+    s.transit.speed = speed;
+    s.analysis.max_step = Some(1e-5);
+    s.track.defects.push(Defect {
+        kind: DefectKind::Step,
+        depth: 1e-7,
+        length: 0.0,
+        position: -0.95,
+    });
+    let result = run(&s);
+    let h = result.history.as_ref().unwrap();
+    let (time, load) = loads(h);
+    let w = (ms + mw) * G;
+    let kh = 1.5 * C_H.powf(2.0 / 3.0) * w.cbrt();
+    let k = ms * omega * omega;
+    let (a, b, c) = (ms * mw, -(k * mw + (k + kh) * ms), k * kh);
+    let upper = ((-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)).sqrt();
+    // Zero crossings of F − W between the step and the span, interpolated.
+    let (start, end) = (0.05 / speed + 1e-3, 1.0 / speed - 1e-3);
+    let mut crossings = Vec::new();
+    for j in 1..time.len() {
+        let (t0, t1) = (time[j - 1], time[j]);
+        let (f0, f1) = (load[j - 1] - w, load[j] - w);
+        if t0 > start && t1 < end && f0 * f1 < 0.0 {
+            crossings.push(t0 + (t1 - t0) * f0 / (f0 - f1));
+        }
+    }
+    assert!(crossings.len() > 50, "{} crossings", crossings.len());
+    let span = crossings.last().unwrap() - crossings[0];
+    let measured = PI * (crossings.len() - 1) as f64 / span;
+    let swing = load.iter().map(|f| (f - w).abs()).fold(0.0, f64::max);
+    eprintln!(
+        "rings at {measured:.3} rad/s, tangent quarter car {upper:.3} rad/s; swing {swing:.2} N of {w:.0} N"
+    );
+    assert!(
+        (measured - upper).abs() < 1e-3 * upper,
+        "{measured} against {upper} rad/s"
+    );
+    assert!(result.vehicles[0].wheels.iter().all(|w| w.lift_offs == 0));
+}
+
+/// A 50 mm flat on a 0.46 m wheel at 10 m/s strikes every 2πR/v = 0.289 s
+/// from x = 1 m: each strike brings an impact (a force above 1.5 times the
+/// static load) while the flat passes (ℓ/v = 5 ms, and 50 ms for the
+/// wheel to land and ring down), and there is none in the 230 ms between.
+#[test]
+fn a_wheel_flat_strikes_once_a_revolution() {
+    let (ms, mw, speed, radius, length) = (4000.0, 500.0, 10.0, 0.46, 0.05);
+    let mut s = wheel_on(ms, 8.0, mw, 0.0);
+    // A damper of c = 2 m ω = 6.4e4 N s/m over the wheel damps its ringing
+    // on the rail (~4 % of critical at 1500 rad/s) between strikes.
+    s.vehicles[0].damping_ratio = 1.0;
+    s.beam.length = 10.0;
+    s.transit.speed = speed;
+    s.analysis.max_step = Some(2e-5);
+    s.vehicles[0].flat_length = length;
+    s.vehicles[0].flat_position = 1.0;
+    s.vehicles[0].wheel_radius = radius;
+    let result = run(&s);
+    let h = result.history.as_ref().unwrap();
+    let (time, load) = loads(h);
+    let w = (ms + mw) * G;
+    let period = 2.0 * PI * radius / speed;
+    let strike = |t: f64| {
+        let k = ((t * speed - 1.0) / (2.0 * PI * radius)).floor();
+        let begins = (1.0 + k * 2.0 * PI * radius) / speed;
+        (k, t - begins)
+    };
+    let mut struck = std::collections::BTreeSet::new();
+    for (t, f) in time.iter().zip(&load) {
+        if *f > 1.5 * w {
+            let (k, after) = strike(*t);
+            assert!(
+                k >= 0.0 && after < length / speed + 0.05,
+                "an impact of {f:.0} N at t = {t:.5} s, {after:.5} s after strike {k} begins (period {period:.5} s)"
+            );
+            struck.insert(k as i64);
+        }
+    }
+    eprintln!("impacts in strikes {struck:?} (period {period:.5} s)");
+    assert_eq!(struck.into_iter().collect::<Vec<_>>(), vec![0, 1, 2, 3]);
+    // On this soft rail the rail springs up behind the flat; the wheel
+    // leaves it only where the rail is stiff, near the far support, and then
+    // during a strike.
+    let wheel = &result.vehicles[0].wheels[0];
+    let [t, _] = wheel.first_lift_off.expect("a lift-off");
+    let (k, after) = strike(t);
+    assert!(k >= 0.0 && after < length / speed, "{wheel:?}");
+}
