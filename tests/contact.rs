@@ -129,15 +129,15 @@ fn a_wheel_dropped_onto_rigid_ground_falls_freely_and_lands_by_the_energy_balanc
         (impact - f_peak).abs() < 5e-3 * f_peak,
         "impact {impact} N, energy {f_peak} N"
     );
-    let wheel = &result.vehicles[0].wheels[0];
-    assert!(wheel.lift_offs >= 1);
-    let [t, x] = wheel.first_lift_off.expect("a lift-off");
-    assert!(
-        (t - t_drop).abs() < 2e-5 && (x + 0.9).abs() < 1e-4,
-        "{wheel:?}"
-    );
-    let landing = wheel.largest_landing_force_n.expect("a landing");
-    assert!((landing - f_peak).abs() < 5e-3 * f_peak, "{wheel:?}");
+    // Off the span, the run's per-wheel figures (on-span, like every peak)
+    // do not count it: what they count (the wheel still bouncing) is later.
+    if let Some([t, x]) = result.vehicles[0].wheels[0].first_lift_off {
+        assert!(
+            x >= 0.0 && t > time[land],
+            "{:?}",
+            result.vehicles[0].wheels[0]
+        );
+    }
 }
 
 /// At 2 m/s over a 0.5 mm, 2 m dip on the rigid ground before the span the

@@ -95,6 +95,15 @@ pub struct FastStepper<'a> {
     trial: Vec<f64>,
     /// The largest static contact load, N: Newton's scale.
     force_scale: f64,
+    /// Some contact follows the Hertz law.
+    hertz_any: bool,
+    /// The operators for the substeps of a landing (h/8), and the state
+    /// before the step they replace.
+    sub_ops: BlockOperators,
+    saved_modes: Vec<f64>,
+    saved_vehicles: Vec<f64>,
+    /// The last step was taken as substeps.
+    substepped: bool,
 }
 
 /// Newton's iterations on the Hertz contacts before a step is refused.
@@ -176,7 +185,13 @@ impl<'a> FastStepper<'a> {
             diagonal_influence: vec![0.0; 2 * springs],
             trial: vec![0.0; 2 * springs],
             force_scale: force_scale.max(f64::MIN_POSITIVE),
+            hertz_any: model.has_hertz(),
+            sub_ops: BlockOperators::default(),
+            saved_modes: vec![0.0; m * b],
+            saved_vehicles: Vec::new(),
+            substepped: false,
         };
+        s.saved_vehicles = s.vehicle_state.clone();
         s.eval_end_shapes(0.0);
         s
     }
@@ -646,8 +661,9 @@ impl<'a> FastStepper<'a> {
     }
 }
 
-impl Stepper for FastStepper<'_> {
-    fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
+impl FastStepper<'_> {
+    /// One step of the scheme with the operators in `ops` (for `h`).
+    fn step_once(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
         if (self.ops.h - h).abs() > 1e-14 * h {
             self.ops = BlockOperators::new(self.model, h);
         }
@@ -667,6 +683,48 @@ impl Stepper for FastStepper<'_> {
         true
     }
 
+    /// Whether a Hertz wheel lifted or landed within the last step: some
+    /// node of its force is 0 and another is not.
+    fn lifted_or_landed(&self) -> bool {
+        self.model.contacts.iter().zip(&self.forces).any(|(c, f)| {
+            c.spring.as_ref().is_some_and(|s| s.hertz.is_some())
+                && f.iter().any(|v| *v <= 0.0)
+                && f.iter().any(|v| *v > 0.0)
+        })
+    }
+}
+
+/// A step in which a wheel lifts or lands is taken again as this many.
+const LANDING_SUBSTEPS: usize = 8;
+
+impl Stepper for FastStepper<'_> {
+    /// With Hertz contacts, a step in which a wheel lifts or lands (the
+    /// force's kink, which the quadratic through the nodes cannot follow) is
+    /// taken again as [`LANDING_SUBSTEPS`] steps of h/8; the others keep h.
+    fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
+        self.substepped = false;
+        if !self.hertz_any {
+            return self.step_once(t, h, contact);
+        }
+        self.saved_modes.copy_from_slice(&self.modes);
+        self.saved_vehicles.copy_from_slice(&self.vehicle_state);
+        if self.step_once(t, h, contact) && !self.lifted_or_landed() {
+            return true;
+        }
+        self.modes.copy_from_slice(&self.saved_modes);
+        self.vehicle_state.copy_from_slice(&self.saved_vehicles);
+        self.shape_end_time = f64::NAN;
+        std::mem::swap(&mut self.ops, &mut self.sub_ops);
+        let sub = h / LANDING_SUBSTEPS as f64;
+        let mut ok = true;
+        for k in 0..LANDING_SUBSTEPS {
+            ok = ok && self.step_once(t + k as f64 * sub, sub, contact);
+        }
+        std::mem::swap(&mut self.ops, &mut self.sub_ops);
+        self.substepped = true;
+        ok
+    }
+
     fn change_contact(&mut self, _t: f64, _before: &[bool], _after: &[bool]) {
         // The state holds the vehicles' absolute (y, ẏ): no impulse acts
         // where a contact enters or leaves, so they stay as they are.
@@ -677,6 +735,10 @@ impl Stepper for FastStepper<'_> {
     }
 
     fn sample_midpoint(&mut self, t: f64, contact: &[bool], out: &mut Sample) -> bool {
+        if self.substepped {
+            // The nodes at hand are the last substep's, not this step's.
+            return false;
+        }
         // q(s_1) = known + Σ_l W_1l G(s_l): only the q-row of W_1l is needed.
         let m = self.m;
         for (i, qi) in out.q.iter_mut().enumerate().take(m) {

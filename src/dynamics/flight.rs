@@ -1,9 +1,11 @@
 //! Wheels in the air (docs/THEORY.md §4.3): on the Hertz law a wheel's
-//! contact force is exactly 0 while its compression δ ≤ 0. Per wheel, the
-//! time spent in the air (the sample intervals with no force, an interval
-//! that lifts or lands counted half), how often it lifted, where it first
-//! did, and the largest landing force: the first maximum of the force after
-//! each landing, the impact.
+//! contact force is exactly 0 while its compression δ ≤ 0. Per wheel, while
+//! it is on the span (like every peak: the rigid ground off it, and the kink
+//! where it meets the deflected rail at the span's ends, are not the
+//! track's), the time spent in the air (the sample intervals with no force,
+//! an interval that lifts or lands counted half), how often it lifted, where
+//! it first did, and the largest landing force: the first maximum of the
+//! force after each landing, the impact.
 
 use serde::{Deserialize, Serialize};
 
@@ -77,6 +79,13 @@ impl FlightTracker {
             }
         }
         self.last = Some((t, air));
+    }
+
+    /// The wheel is off the span: the next sample starts afresh (a landing
+    /// under way is closed).
+    pub fn gap(&mut self) {
+        self.finish_landing();
+        self.last = None;
     }
 
     /// Close a landing's impact (at its first maximum, a lift-off or the end).

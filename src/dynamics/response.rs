@@ -146,7 +146,7 @@ pub struct Recorder<'a> {
     owned: Vec<Vec<usize>>,
     /// Each contact's force range while on the span.
     forces: Vec<ForceRange>,
-    /// Each Hertz contact's flights, on the span or off it (None: linear).
+    /// Each Hertz contact's flights on the span (None: linear).
     flights: Vec<Option<FlightTracker>>,
     /// Histories, when asked for.
     pub history: Option<History>,
@@ -274,8 +274,10 @@ impl<'a> Recorder<'a> {
             }
         }
         for (c, flight) in sample.contacts.iter().zip(&mut self.flights) {
-            if let Some(f) = flight {
-                f.push(t, c.position, c.load);
+            match flight {
+                Some(f) if c.in_contact => f.push(t, c.position, c.force),
+                Some(f) => f.gap(),
+                None => {}
             }
         }
         for ((v, tracker), &front) in sample

@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 pub const DEFAULT_PRESET: &str = "uic60-soft";
 
 /// The presets compiled into the binary: (name, TOML text).
-pub const EMBEDDED: [(&str, &str); 10] = [
+pub const EMBEDDED: [(&str, &str); 11] = [
     ("uic60-soft", include_str!("../../presets/uic60-soft.toml")),
     (
         "uic60-stiff",
@@ -29,6 +29,7 @@ pub const EMBEDDED: [(&str, &str); 10] = [
     ),
     ("bogie", include_str!("../../presets/bogie.toml")),
     ("car", include_str!("../../presets/car.toml")),
+    ("wheel-flat", include_str!("../../presets/wheel-flat.toml")),
     (
         "dipped-joint",
         include_str!("../../presets/dipped-joint.toml"),
