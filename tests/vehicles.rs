@@ -462,3 +462,42 @@ fn the_static_deflection_is_the_textbook_one() {
         "{got} against {textbook}"
     );
 }
+
+/// A stiff undamped oscillator is a mass riding the rail: at ω_v = 1e4 and
+/// 1e5 rad/s the fast scheme runs (its step resolves the spring beating
+/// against the rail's mass, ω_c² = k (1/m + max Σ φ_i²), near 1e6 rad/s at
+/// 1e5) and the two give the same beam peak within 1e-4 and the same body
+/// acceleration within 1 % (the spring's static sag g/ω_v² is all that
+/// differs). At 1e6 rad/s its steps exceed the default budget: refused by
+/// name, never "exploding".
+#[test]
+fn a_stiff_oscillator_runs_as_the_mass_it_becomes() {
+    let at = |w: f64| {
+        let mut s = load_preset("uic60-soft").unwrap();
+        s.oscillator.as_mut().unwrap().frequency = w;
+        s
+    };
+    let run = |s: &Scenario| {
+        run_scenario(
+            s,
+            Methods::Exact,
+            &RunOptions::default(),
+            Control::default(),
+        )
+        .map(|r| r.exact.unwrap())
+    };
+    let (a, b) = (run(&at(1e4)).unwrap(), run(&at(1e5)).unwrap());
+    let beam = (a.peaks.beam_displacement_peak - b.peaks.beam_displacement_peak).abs()
+        / a.peaks.beam_displacement_peak;
+    let (aa, ab) = (
+        a.peaks.oscillator_acceleration_peak.unwrap(),
+        b.peaks.oscillator_acceleration_peak.unwrap(),
+    );
+    eprintln!("beam peaks apart {beam:.2e}; accelerations {aa:.5} and {ab:.5} m/s²");
+    assert!(beam < 1e-4, "beam peaks {beam:e} apart");
+    assert!((aa - ab).abs() < 1e-2 * aa, "{aa} against {ab}");
+    let refused = run(&at(1e6)).expect_err("beyond the step budget");
+    let message = refused.to_string();
+    assert!(message.contains("time steps"), "{message}");
+    assert!(!message.contains("exploding"), "{message}");
+}

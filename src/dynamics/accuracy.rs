@@ -15,8 +15,10 @@
 //!   compliance Σ φ_i(L/2)²/ω_i²;
 //! - the forcing bandwidth β_m ẋ of the highest mode's shape under a moving load;
 //! - the irregularity's: 2π ẋ/λ for its shortest wavelength λ;
-//! - each wheel's Hertz spring beating between the wheel and the rail under
-//!   it, ω_c² = k_H (1/m_w + max Σ φ_i²).
+//! - each contact spring beating between the mass it holds and the rail
+//!   under it, ω_c² = k (a²/m + max Σ φ_i²): a wheel's Hertz spring, or a
+//!   suspension riding the rail directly (the paper's oscillator; a stiff one,
+//!   ω_v = 1e5 rad/s, beats near 1e6 rad/s against the rail's mass).
 //!
 //! The step is θ/Ω over the fastest of these, θ = θ₀ (rtol/10⁻⁴)^{1/3} (the
 //! error falls as θ³ on the calibration set of tests/step_control.rs), at
@@ -25,7 +27,7 @@
 
 use crate::modal::{ModalBasis, mse_mode};
 use crate::model::Scenario;
-use crate::model::vehicle::{Coupling, WHEEL};
+use crate::model::vehicle::Coupling;
 
 /// θ at rtol = 1e-4: frequency × step.
 pub const THETA_AT_1E4: f64 = 0.8;
@@ -54,16 +56,17 @@ pub fn resolved_frequency(scenario: &Scenario, basis: &ModalBasis, rtol: f64) ->
     fastest.max(excited_frequency(basis, speed, rtol))
 }
 
-/// The fastest a wheel's contact spring can make the wheel and the rail under
-/// it beat against each other, rad/s: ω_c² = k_H (1/m_w + max_x Σ_i φ_i(x)²),
-/// the Hertz spring between the wheel and the rail's mass at the contact
-/// (mass-normalised modes: 1/m_rail(x) = Σ φ_i(x)²) with nothing else
-/// holding them. A stiff wheel-rail spring (1e9 N/m) makes it the fastest
-/// frequency of all, and the coupling must resolve it. (The paper's soft
-/// suspensions beat below the lowest modal frequency; they are left out.)
+/// The fastest a contact spring can make the mass above it and the rail
+/// under it beat against each other, rad/s: ω_c² = k (a²/m + max_x Σ_i φ_i(x)²)
+/// for the spring k on a DOF of mass m (a its share of the contact), against
+/// the rail's mass at the contact (mass-normalised modes: 1/m_rail(x) =
+/// Σ φ_i(x)²), with nothing else holding them. A stiff wheel-rail spring
+/// (1e9 N/m) makes it the fastest frequency of all, and the coupling must
+/// resolve it; the paper's soft suspensions beat below the lowest modal
+/// frequency, and do not change the step.
 fn contact_frequency(scenario: &Scenario, basis: &ModalBasis) -> f64 {
     let g = scenario.analysis.gravity;
-    // (k_H, 1/m_w) of every wheel contact.
+    // (k, a²/m) of every spring contact.
     let mut wheels = Vec::new();
     for p in scenario.vehicles() {
         let d = p.spec.model().dynamics(g);
@@ -72,10 +75,14 @@ fn contact_frequency(scenario: &Scenario, basis: &ModalBasis) -> f64 {
                 attach, stiffness, ..
             } = &c.coupling
             {
-                for (a, dof) in attach.iter().zip(&d.dofs) {
-                    if *a != 0.0 && dof.name == WHEEL {
-                        wheels.push((*stiffness, a * a / dof.mass));
-                    }
+                let inv_mass: f64 = attach
+                    .iter()
+                    .zip(&d.dofs)
+                    .filter(|(a, dof)| **a != 0.0 && dof.translates)
+                    .map(|(a, dof)| a * a / dof.mass)
+                    .fold(0.0, f64::max);
+                if inv_mass > 0.0 {
+                    wheels.push((*stiffness, inv_mass));
                 }
             }
         }
