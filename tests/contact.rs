@@ -86,8 +86,8 @@ fn a_wheel_dropped_onto_rigid_ground_falls_freely_and_lands_by_the_energy_balanc
     s.track.defects.push(Defect {
         kind: DefectKind::Step,
         depth,
-        length: 0.0,
         position: -0.9,
+        ..Defect::default()
     });
     let result = run(&s);
     let h = result.history.as_ref().expect("history");
@@ -155,6 +155,7 @@ fn a_slow_roll_over_a_shallow_dip_keeps_the_static_load() {
         depth: 5e-4,
         length: 2.0,
         position: -3.5,
+        ..Defect::default()
     });
     let result = run(&s);
     let h = result.history.as_ref().unwrap();
@@ -190,8 +191,8 @@ fn small_vibrations_on_the_hertz_law_ring_at_its_tangent_stiffness() {
     s.track.defects.push(Defect {
         kind: DefectKind::Step,
         depth: 1e-7,
-        length: 0.0,
         position: -0.95,
+        ..Defect::default()
     });
     let result = run(&s);
     let h = result.history.as_ref().unwrap();
@@ -239,9 +240,13 @@ fn a_wheel_flat_strikes_once_a_revolution() {
     s.beam.length = 10.0;
     s.transit.speed = speed;
     s.analysis.max_step = Some(2e-5);
-    s.vehicles[0].flat_length = length;
-    s.vehicles[0].flat_position = 1.0;
-    s.vehicles[0].wheel_radius = radius;
+    s.track.defects.push(Defect {
+        kind: DefectKind::Flat,
+        length,
+        position: 1.0,
+        wheel_radius: radius,
+        ..Defect::default()
+    });
     let result = run(&s);
     let h = result.history.as_ref().unwrap();
     let (time, load) = loads(h);
@@ -272,4 +277,58 @@ fn a_wheel_flat_strikes_once_a_revolution() {
     let [t, _] = wheel.first_lift_off.expect("a lift-off");
     let (k, after) = strike(t);
     assert!(k >= 0.0 && after < length / speed, "{wheel:?}");
+}
+
+/// Settings that do not fit together are refused naming the field: the
+/// Hertz law without a wheel, a flat on a moving force or on an axle the
+/// vehicle does not have, a flat longer than its wheel's circumference,
+/// and the paper's scheme (linear contacts only) with a Hertz wheel.
+#[test]
+fn wheel_settings_that_do_not_fit_are_refused_by_name() {
+    let refused = |s: &Scenario| s.validate().expect_err("refused").to_string();
+    let mut s = wheel_on(4000.0, 8.0, 500.0, 0.0);
+    s.vehicles[0].wheel_mass = 0.0;
+    let m = refused(&s);
+    assert!(
+        m.contains("vehicles[0].contact") && m.contains("wheel_mass"),
+        "{m}"
+    );
+    let flat = Defect {
+        kind: DefectKind::Flat,
+        length: 0.05,
+        ..Defect::default()
+    };
+    let mut s = wheel_on(4000.0, 8.0, 500.0, 0.0);
+    s.track.defects.push(Defect { axle: 1, ..flat });
+    let m = refused(&s);
+    assert!(
+        m.contains("track.defects[0].axle") && m.contains("0 to 0"),
+        "{m}"
+    );
+    let mut s = wheel_on(4000.0, 8.0, 500.0, 0.0);
+    s.track.defects.push(Defect {
+        length: 3.0,
+        ..flat
+    });
+    let m = refused(&s);
+    assert!(
+        m.contains("track.defects[0].length") && m.contains("2πR"),
+        "{m}"
+    );
+    let mut s = load_preset("moving-force").unwrap();
+    s.track.defects.push(flat);
+    let m = refused(&s);
+    assert!(
+        m.contains("track.defects[0].vehicle") && m.contains("moving force"),
+        "{m}"
+    );
+    let s = wheel_on(4000.0, 8.0, 500.0, 0.0);
+    let options = RunOptions {
+        scheme: Scheme::Reference,
+        ..RunOptions::default()
+    };
+    let m = run_scenario(&s, Methods::Exact, &options, Control::default())
+        .expect_err("the paper's scheme refuses Hertz wheels")
+        .to_string();
+    assert!(m.contains("scheme") && m.contains("hertz"), "{m}");
 }

@@ -86,8 +86,8 @@ pub struct ContactModel {
     pub spring: Option<Spring>,
     /// The constant force it puts on the rail besides its spring, N.
     pub load: f64,
-    /// A flat on its wheel, whose versed sine it rides besides the rail's surface.
-    pub flat: Option<WheelFlat>,
+    /// Flats on its wheel, whose versed sines it rides besides the rail's surface.
+    pub flats: Vec<WheelFlat>,
 }
 
 /// A vehicle's linear system with what the steppers derive from it.
@@ -166,7 +166,7 @@ fn register_contacts(
             offset: offset + c.offset,
             spring,
             load,
-            flat: None,
+            flats: Vec::new(),
         });
     }
     let b_k = DMatrix::from_fn(n, springs.len(), |r, c| columns[c][r]);
@@ -344,8 +344,8 @@ impl DynamicModel {
         };
         let g = scenario.analysis.gravity;
         let mut contacts = Vec::new();
-        let placed = scenario.vehicles();
-        let vehicles: Vec<VehicleSystem> = placed
+        let vehicles: Vec<VehicleSystem> = scenario
+            .vehicles()
             .iter()
             .enumerate()
             .map(|(k, p)| {
@@ -361,11 +361,11 @@ impl DynamicModel {
                 )
             })
             .collect();
-        for (v, p) in vehicles.iter().zip(&placed) {
-            if let Some(flat) = p.flat
-                && let Some(&c) = v.contacts.get(flat.axle)
+        for d in &scenario.track.defects {
+            if let Some(flat) = d.flat()
+                && let Some(&c) = vehicles.get(d.vehicle).and_then(|v| v.contacts.get(d.axle))
             {
-                contacts[c].flat = Some(flat);
+                contacts[c].flats.push(flat);
             }
         }
         Ok(DynamicModel {
@@ -416,7 +416,7 @@ impl DynamicModel {
             r += dr;
             slope += ds;
         }
-        if let Some(f) = &self.contacts[contact].flat {
+        for f in &self.contacts[contact].flats {
             let (dr, ds) = f.at(at);
             r += dr;
             slope += ds;

@@ -3,11 +3,14 @@
 //! - `dip`: a dipped joint or a local settlement of depth d over a length ℓ
 //!   from x_0, r = (d/2)(1 − cos(2π (x − x_0)/ℓ)) on [x_0, x_0 + ℓ];
 //! - `step`: the rail level drops by d at x_0 (a stepped joint; d < 0 rises),
-//!   r = d for x ≥ x_0.
+//!   r = d for x ≥ x_0;
+//! - `flat`: a flat on one wheel (`vehicle`, `axle`), met once a revolution
+//!   under that wheel only (`vehicle/flat.rs`).
 
 use serde::{Deserialize, Serialize};
 
 use super::named::named_options;
+use super::vehicle::{STANDARD_WHEEL_RADIUS, WheelFlat};
 
 /// The most `[[track.defects]]` a scenario may have.
 pub const MAX_DEFECTS: usize = 32;
@@ -21,31 +24,85 @@ pub enum DefectKind {
     Dip,
     /// A step in the rail level.
     Step,
+    /// A flat on a vehicle's wheel.
+    Flat,
 }
 
-named_options!(DefectKind { Dip => "dip", Step => "step" });
+named_options!(DefectKind { Dip => "dip", Step => "step", Flat => "flat" });
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
 }
 
+fn is_first(v: &usize) -> bool {
+    *v == 0
+}
+
+fn standard_radius() -> f64 {
+    STANDARD_WHEEL_RADIUS
+}
+
+fn is_standard_radius(v: &f64) -> bool {
+    *v == STANDARD_WHEEL_RADIUS
+}
+
 /// One item of `[[track.defects]]`.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Defect {
     /// Its shape.
     pub kind: DefectKind,
-    /// d, m: how far the rail is lower at the dip's bottom or after the step.
+    /// d, m: how far the rail is lower at the dip's bottom or after the
+    /// step; a flat's depth (0: ℓ²/(16 R), a rounded flat).
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub depth: f64,
-    /// ℓ, m: the dip's length (a step has none).
+    /// ℓ, m: the dip's or the flat's length (a step has none).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub length: f64,
-    /// x_0, m from the beam's left end: where it begins.
+    /// x_0, m from the beam's left end: where it begins (a flat: where one
+    /// of its strikes begins; they repeat every 2πR).
     pub position: f64,
+    /// A flat: the vehicle, in the run's order (0 the lead one).
+    #[serde(default, skip_serializing_if = "is_first")]
+    pub vehicle: usize,
+    /// A flat: the axle, 0 the front one.
+    #[serde(default, skip_serializing_if = "is_first")]
+    pub axle: usize,
+    /// A flat: the wheel's rolling radius R, m.
+    #[serde(
+        default = "standard_radius",
+        skip_serializing_if = "is_standard_radius"
+    )]
+    pub wheel_radius: f64,
+}
+
+impl Default for Defect {
+    fn default() -> Defect {
+        Defect {
+            kind: DefectKind::Dip,
+            depth: 0.0,
+            length: 0.0,
+            position: 0.0,
+            vehicle: 0,
+            axle: 0,
+            wheel_radius: STANDARD_WHEEL_RADIUS,
+        }
+    }
 }
 
 impl Defect {
-    /// (r, r′) at x: m and m/m.
+    /// The flat it stands for, if it is one.
+    pub fn flat(&self) -> Option<WheelFlat> {
+        (self.kind == DefectKind::Flat).then_some(WheelFlat {
+            length: self.length,
+            depth: self.depth,
+            position: self.position,
+            radius: self.wheel_radius,
+        })
+    }
+
+    /// (r, r′) at x under every wheel: m and m/m (0 for a flat, which only
+    /// its wheel meets).
     pub fn at(&self, x: f64) -> (f64, f64) {
         let s = x - self.position;
         match self.kind {
@@ -56,13 +113,14 @@ impl Defect {
             }
             DefectKind::Dip => (0.0, 0.0),
             DefectKind::Step => (if s >= 0.0 { self.depth } else { 0.0 }, 0.0),
+            DefectKind::Flat => (0.0, 0.0),
         }
     }
 
-    /// The wavelength it forces the wheels at, m: a dip's length (a step
-    /// has none: the contact's own frequency sets the step there).
+    /// The wavelength it forces the wheels at, m: a dip's or a flat's
+    /// length (a step has none: the contact's own frequency sets the step).
     pub fn wavelength(&self) -> Option<f64> {
-        (self.kind == DefectKind::Dip).then_some(self.length)
+        (self.kind != DefectKind::Step).then_some(self.length)
     }
 }
 
@@ -79,6 +137,7 @@ mod tests {
             depth: 2e-3,
             length: 1.0,
             position: 3.0,
+            ..Defect::default()
         };
         assert_eq!(dip.at(2.9), (0.0, 0.0));
         assert!(dip.at(3.0).0.abs() < 1e-18 && dip.at(4.0).0.abs() < 1e-15);
@@ -91,6 +150,7 @@ mod tests {
             depth: 1e-3,
             length: 0.0,
             position: 1.0,
+            ..Defect::default()
         };
         assert_eq!(step.at(0.99), (0.0, 0.0));
         assert_eq!(step.at(1.0), (1e-3, 0.0));

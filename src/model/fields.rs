@@ -319,8 +319,12 @@ fn defect_kind_names() -> Vec<&'static str> {
     DefectKind::ALL.iter().map(|k| k.name()).collect()
 }
 
-fn is_dip(s: &Scenario, k: usize) -> bool {
-    s.track.defects[k].kind == DefectKind::Dip
+fn has_length(s: &Scenario, k: usize) -> bool {
+    s.track.defects[k].kind != DefectKind::Step
+}
+
+fn is_flat(s: &Scenario, k: usize) -> bool {
+    s.track.defects[k].kind == DefectKind::Flat
 }
 
 fn irregularity_names() -> Vec<&'static str> {
@@ -450,6 +454,7 @@ pub static DEFECTS: List = List {
             depth: 1e-3,
             length: 1.0,
             position: 0.5 * s.beam.length,
+            ..Defect::default()
         });
         s.track.defects.push(next);
     },
@@ -573,11 +578,6 @@ field!(ENTRY_WHEEL_MASS: "vehicles[].wheel_mass", "vehicle", "", "wheel mass", "
 field!(ENTRY_CONTACT_STIFFNESS: "vehicles[].contact_stiffness", "vehicle", "", "contact stiffness", "N/m", "linearised wheel-rail Hertz spring, with wheels", Positive, uses!("contact_stiffness"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].contact_stiffness));
 field!(ENTRY_CONTACT: "vehicles[].contact", "vehicle", "", "contact law", "", "with wheels: linear (a spring that holds) or hertz (F = C_H δ^1.5, may lift)", Allowed::AnyText, uses!("contact"), None, Some(&VEHICLES), choice!(contact_law_names, ContactLaw::parse, |s, k| s.vehicles[k].contact));
 field!(ENTRY_HERTZ_CONSTANT: "vehicles[].hertz_constant", "vehicle", "C_H", "Hertz constant", "N/m^1.5", "hertz: F = C_H δ^1.5 (about 1e11 for a 0.46 m wheel on UIC60)", Positive, uses!("hertz_constant"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].hertz_constant));
-field!(ENTRY_FLAT_LENGTH: "vehicles[].flat_length", "vehicle", "", "wheel flat length", "m", "a flat on one wheel; 0: none", NonNegative, uses!("flat_length"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_length));
-field!(ENTRY_FLAT_DEPTH: "vehicles[].flat_depth", "vehicle", "", "wheel flat depth", "m", "0: ℓ²/(16 R), a rounded flat", NonNegative, uses!("flat_depth"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_depth));
-field!(ENTRY_FLAT_AXLE: "vehicles[].flat_axle", "vehicle", "", "wheel flat axle", "", "0: the front axle", Allowed::Whole(0, 3), uses!("flat_axle"), None, Some(&VEHICLES), Access::Number { get: |s, k| s.vehicles[k].flat_axle as f64, set: |s, k, v| s.vehicles[k].flat_axle = v as usize });
-field!(ENTRY_FLAT_POSITION: "vehicles[].flat_position", "vehicle", "", "wheel flat position", "m", "x where one impact begins; they repeat every 2πR", Allowed::Finite, uses!("flat_position"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].flat_position));
-field!(ENTRY_WHEEL_RADIUS: "vehicles[].wheel_radius", "vehicle", "R", "wheel radius", "m", "rolling radius", Positive, uses!("wheel_radius"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].wheel_radius));
 field!(ENTRY_BOGIE_MASS: "vehicles[].bogie_mass", "vehicle", "", "bogie mass", "kg", "car: each bogie frame", Positive, uses!("bogie_mass"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_mass));
 field!(ENTRY_BOGIE_PITCH_INERTIA: "vehicles[].bogie_pitch_inertia", "vehicle", "", "bogie pitch inertia", "kg m²", "car: each bogie frame", Positive, uses!("bogie_pitch_inertia"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_pitch_inertia));
 field!(ENTRY_BOGIE_SPACING: "vehicles[].bogie_spacing", "vehicle", "", "bogie spacing", "m", "car: between the bogie centres", Positive, uses!("bogie_spacing"), None, Some(&VEHICLES), real!(|s, k| s.vehicles[k].bogie_spacing));
@@ -598,16 +598,19 @@ field!(MODES_TOLERANCE: "analysis.modes_tolerance", "analysis", "", "modes toler
 field!(RTOL: "analysis.rtol", "analysis", "", "time-step tolerance", "", "relative error of the peaks the fast scheme's step aims at", Allowed::Tolerance, None, None, None, real!(|s, _k| s.analysis.rtol));
 field!(GRAVITY: "analysis.gravity", "analysis", "g", "gravity", "m/s²", "", Positive, None, None, None, real!(|s, _k| s.analysis.gravity));
 field!(TAIL: "analysis.tail", "analysis", "", "tail after exit", "s", "free vibration after the last vehicle leaves", NonNegative, None, None, None, real!(|s, _k| s.analysis.tail));
-field!(DEFECT_KIND: "track.defects[].kind", "track", "", "defect", "", "dip or step", Allowed::AnyText, None, None, Some(&DEFECTS), choice!(defect_kind_names, DefectKind::parse, |s, k| s.track.defects[k].kind));
-field!(DEFECT_DEPTH: "track.defects[].depth", "track", "", "defect depth", "m", "how far the rail is lower (dip: at its bottom; step: after it)", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].depth));
-field!(DEFECT_LENGTH: "track.defects[].length", "track", "", "defect length", "m", "dip: r = (d/2)(1 − cos 2π(x − x0)/ℓ)", Positive, Some(is_dip), None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].length));
-field!(DEFECT_POSITION: "track.defects[].position", "track", "", "defect position", "m", "x0, where it begins, from the left end", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].position));
+field!(DEFECT_KIND: "track.defects[].kind", "track", "", "defect", "", "dip, step or flat", Allowed::AnyText, None, None, Some(&DEFECTS), choice!(defect_kind_names, DefectKind::parse, |s, k| s.track.defects[k].kind));
+field!(DEFECT_DEPTH: "track.defects[].depth", "track", "", "defect depth", "m", "how far the rail is lower (dip: at its bottom; step: after it; flat: 0 for ℓ²/(16 R))", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].depth));
+field!(DEFECT_LENGTH: "track.defects[].length", "track", "", "defect length", "m", "dip: r = (d/2)(1 − cos 2π(x − x0)/ℓ); flat: its length ℓ", Positive, Some(has_length), None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].length));
+field!(DEFECT_POSITION: "track.defects[].position", "track", "", "defect position", "m", "x0, where it begins, from the left end (flat: where one strike begins; they repeat every 2πR)", Allowed::Finite, None, None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].position));
+field!(DEFECT_VEHICLE: "track.defects[].vehicle", "track", "", "flat's vehicle", "", "flat: the vehicle, in the run's order, 0 the lead one", Allowed::Whole(0, MAX_VEHICLES - 1), Some(is_flat), None, Some(&DEFECTS), Access::Number { get: |s, k| s.track.defects[k].vehicle as f64, set: |s, k, v| s.track.defects[k].vehicle = v as usize });
+field!(DEFECT_AXLE: "track.defects[].axle", "track", "", "flat's axle", "", "flat: 0 the vehicle's front axle", Allowed::Whole(0, 3), Some(is_flat), None, Some(&DEFECTS), Access::Number { get: |s, k| s.track.defects[k].axle as f64, set: |s, k, v| s.track.defects[k].axle = v as usize });
+field!(DEFECT_WHEEL_RADIUS: "track.defects[].wheel_radius", "track", "R", "flat's wheel radius", "m", "flat: the wheel's rolling radius", Positive, Some(is_flat), None, Some(&DEFECTS), real!(|s, k| s.track.defects[k].wheel_radius));
 field!(MAX_STEP: "analysis.max_step", "analysis", "", "max time step", "s", "cap on the time step; none: the step rule alone", Positive, None, None, None, Access::Optional { get: |s| s.analysis.max_step, set: |s, v| s.analysis.max_step = v });
 field!(NAME: "name", "scenario", "", "name", "", "", Allowed::NonEmpty, None, None, None, Access::Text { get: |s| s.name.clone(), set: |s, v| s.name = v });
 field!(DESCRIPTION: "description", "scenario", "", "description", "", "", Allowed::AnyText, None, None, None, Access::Text { get: |s| s.description.clone(), set: |s, v| s.description = v });
 
 /// Every field, in the order the form shows them.
-pub static ALL: [&Field; 65] = [
+pub static ALL: [&Field; 63] = [
     &BEAM_DENSITY,
     &BEAM_YOUNGS_MODULUS,
     &BEAM_AREA,
@@ -641,11 +644,6 @@ pub static ALL: [&Field; 65] = [
     &ENTRY_CONTACT_STIFFNESS,
     &ENTRY_CONTACT,
     &ENTRY_HERTZ_CONSTANT,
-    &ENTRY_FLAT_LENGTH,
-    &ENTRY_FLAT_DEPTH,
-    &ENTRY_FLAT_AXLE,
-    &ENTRY_FLAT_POSITION,
-    &ENTRY_WHEEL_RADIUS,
     &ENTRY_BOGIE_MASS,
     &ENTRY_BOGIE_PITCH_INERTIA,
     &ENTRY_BOGIE_SPACING,
@@ -673,6 +671,9 @@ pub static ALL: [&Field; 65] = [
     &DEFECT_DEPTH,
     &DEFECT_LENGTH,
     &DEFECT_POSITION,
+    &DEFECT_VEHICLE,
+    &DEFECT_AXLE,
+    &DEFECT_WHEEL_RADIUS,
 ];
 
 /// The lists of the table, in order.

@@ -9,7 +9,7 @@ use crate::model::named::named_options;
 use super::foundation::Foundation;
 use super::irregularity::{Surface, Track};
 pub use super::transit::Transit;
-use super::vehicle::{Force, Oscillator, VehicleEntry, VehicleSpec, WheelFlat, Wheels};
+use super::vehicle::{Force, Oscillator, VehicleEntry, VehicleSpec, Wheels};
 
 pub use super::analysis::{Analysis, DEFAULT_GRAVITY, DEFAULT_MODES};
 
@@ -234,8 +234,6 @@ pub struct PlacedVehicle {
     pub spec: VehicleSpec,
     /// Distance of its front contact behind x = 0 at t = 0, m.
     pub offset: f64,
-    /// A flat on one of its wheels.
-    pub flat: Option<WheelFlat>,
 }
 
 impl Scenario {
@@ -252,17 +250,14 @@ impl Scenario {
             .map(|o| PlacedVehicle {
                 spec: o.spec(),
                 offset: 0.0,
-                flat: None,
             })
             .chain(self.trailing.iter().map(|t| PlacedVehicle {
                 spec: t.vehicle().spec(),
                 offset: t.offset,
-                flat: None,
             }))
             .chain(self.vehicles.iter().map(|v| PlacedVehicle {
                 spec: v.spec(),
                 offset: v.offset,
-                flat: v.flat(),
             }))
             .collect()
     }
@@ -298,14 +293,9 @@ impl Scenario {
     /// Defects and wheel flats count with their lengths.
     pub fn irregularity_frequency(&self) -> f64 {
         let defects = self.track.defects.iter().filter_map(|d| d.wavelength());
-        let flats = self
-            .vehicles
-            .iter()
-            .filter_map(|v| v.flat().map(|f| f.length));
         Surface::shortest_wavelength_of(&self.track)
             .into_iter()
             .chain(defects)
-            .chain(flats)
             .filter(|l| *l > 0.0)
             .reduce(f64::min)
             .map_or(0.0, |l| 2.0 * std::f64::consts::PI * self.top_speed() / l)

@@ -84,14 +84,64 @@ impl Scenario {
             .sum();
         let lead = placed.len() - self.vehicles.len();
         for (k, entry) in self.vehicles.iter().enumerate() {
-            let axles = placed[lead + k].spec.model().dynamics(g).contacts.len();
-            if let Some((name, allowed)) = entry.check_wheels(axles) {
+            if let Some((name, allowed)) = entry.check_wheels() {
                 let key = fields::vehicle_field(self, lead + k, name);
                 let value = match key.field.access {
                     fields::Access::Choice { get, .. } => get(self, key.index).to_string(),
                     _ => format!("{}", key.number(self).unwrap_or(f64::NAN)),
                 };
                 return Err(Error::invalid(key.key(), value, allowed));
+            }
+        }
+        for (k, d) in self.track.defects.iter().enumerate() {
+            let Some(flat) = d.flat() else { continue };
+            let at = |field: &'static fields::Field| fields::FieldKey { field, index: k }.key();
+            let Some(p) = placed.get(d.vehicle) else {
+                return Err(Error::invalid(
+                    at(&fields::DEFECT_VEHICLE),
+                    d.vehicle,
+                    format!("a vehicle of the run, 0 to {}", placed.len() - 1),
+                ));
+            };
+            let axles = p.spec.model().dynamics(g);
+            if axles.is_empty() {
+                return Err(Error::invalid(
+                    at(&fields::DEFECT_VEHICLE),
+                    d.vehicle,
+                    format!(
+                        "a vehicle with wheels or a suspension ({} is a moving force)",
+                        fields::vehicle_name(self, d.vehicle)
+                    ),
+                ));
+            }
+            if d.axle >= axles.contacts.len() {
+                return Err(Error::invalid(
+                    at(&fields::DEFECT_AXLE),
+                    d.axle,
+                    format!(
+                        "an axle of {} ({}), 0 to {}",
+                        fields::vehicle_name(self, d.vehicle),
+                        p.spec.kind_name(),
+                        axles.contacts.len() - 1
+                    ),
+                ));
+            }
+            if flat.length >= flat.circumference() {
+                return Err(Error::invalid(
+                    at(&fields::DEFECT_LENGTH),
+                    flat.length,
+                    format!(
+                        "shorter than the wheel's circumference 2πR = {:.4} m",
+                        flat.circumference()
+                    ),
+                ));
+            }
+            if flat.depth() >= flat.radius {
+                return Err(Error::invalid(
+                    at(&fields::DEFECT_DEPTH),
+                    flat.depth(),
+                    format!("less than the wheel radius {} m", flat.radius),
+                ));
             }
         }
         if contacts > MAX_CONTACTS {

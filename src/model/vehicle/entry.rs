@@ -7,7 +7,6 @@ use serde::{Deserialize, Serialize};
 use super::bogie::Bogie;
 use super::car::Car;
 use super::contact::ContactLaw;
-use super::flat::{STANDARD_WHEEL_RADIUS, WheelFlat};
 use super::force::Force;
 use super::kind::{ModelKind, VehicleSpec};
 use super::oscillator::Oscillator;
@@ -15,18 +14,6 @@ use super::wheel::Wheels;
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
-}
-
-fn is_front(v: &usize) -> bool {
-    *v == 0
-}
-
-fn standard_radius() -> f64 {
-    STANDARD_WHEEL_RADIUS
-}
-
-fn is_standard_radius(v: &f64) -> bool {
-    *v == STANDARD_WHEEL_RADIUS
 }
 
 /// A vehicle of the `[[vehicles]]` table.
@@ -71,24 +58,6 @@ pub struct VehicleEntry {
     /// With wheels, the Hertz law: C_H in F = C_H δ^{3/2}, N/m^{3/2}.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub hertz_constant: f64,
-    /// A wheel flat's length ℓ, m (0: none).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub flat_length: f64,
-    /// The flat's depth, m (0: ℓ²/(16 R), a rounded flat).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub flat_depth: f64,
-    /// Which axle has the flat, 0 the front one.
-    #[serde(default, skip_serializing_if = "is_front")]
-    pub flat_axle: usize,
-    /// x where one of the flat's impacts begins, m (they repeat every 2πR).
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub flat_position: f64,
-    /// The wheel's rolling radius R, m.
-    #[serde(
-        default = "standard_radius",
-        skip_serializing_if = "is_standard_radius"
-    )]
-    pub wheel_radius: f64,
     /// Car: each bogie frame's mass, kg.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub bogie_mass: f64,
@@ -122,11 +91,6 @@ impl Default for VehicleEntry {
             contact_stiffness: 0.0,
             contact: ContactLaw::Linear,
             hertz_constant: 0.0,
-            flat_length: 0.0,
-            flat_depth: 0.0,
-            flat_axle: 0,
-            flat_position: 0.0,
-            wheel_radius: STANDARD_WHEEL_RADIUS,
             bogie_mass: 0.0,
             bogie_pitch_inertia: 0.0,
             bogie_spacing: 0.0,
@@ -145,17 +109,6 @@ impl VehicleEntry {
             law: self.contact,
             hertz_constant: self.hertz_constant,
         }
-    }
-
-    /// Its wheel flat, if it has one.
-    pub fn flat(&self) -> Option<WheelFlat> {
-        (self.flat_length > 0.0 && self.kind != ModelKind::Force).then_some(WheelFlat {
-            length: self.flat_length,
-            depth: self.flat_depth,
-            axle: self.flat_axle,
-            position: self.flat_position,
-            radius: self.wheel_radius,
-        })
     }
 
     /// The vehicle model it stands for.
@@ -195,63 +148,25 @@ impl VehicleEntry {
     }
 
     /// Wheel settings that do not fit together: `(field, what is allowed)`
-    /// of the first one, for a vehicle with `axles` contacts.
-    pub fn check_wheels(&self, axles: usize) -> Option<(&'static str, String)> {
-        if !self.contact.is_linear() && self.wheel_mass <= 0.0 {
-            return Some((
+    /// of the first one.
+    pub fn check_wheels(&self) -> Option<(&'static str, String)> {
+        (!self.contact.is_linear() && self.wheel_mass <= 0.0).then(|| {
+            (
                 "contact",
                 "linear without wheels: the Hertz law needs a wheel_mass > 0 (the wheel is what lifts)"
                     .into(),
-            ));
-        }
-        if self.flat_length <= 0.0 {
-            return None;
-        }
-        if self.kind == ModelKind::Force {
-            return Some((
-                "flat_length",
-                "0 for a moving force: it has no wheels".into(),
-            ));
-        }
-        let turn = 2.0 * std::f64::consts::PI * self.wheel_radius;
-        if self.flat_length >= turn {
-            return Some((
-                "flat_length",
-                format!("shorter than the wheel's circumference 2πR = {turn:.4} m"),
-            ));
-        }
-        if self.flat_axle >= axles {
-            return Some((
-                "flat_axle",
-                format!(
-                    "an axle of this {} from 0 to {}",
-                    self.kind.name(),
-                    axles - 1
-                ),
-            ));
-        }
-        if self.flat_depth >= self.wheel_radius {
-            return Some((
-                "flat_depth",
-                format!("less than the wheel radius {} m", self.wheel_radius),
-            ));
-        }
-        None
+            )
+        })
     }
 
     /// Whether this kind reads the field named `name` (its `[[vehicles]]` key).
     pub fn uses(&self, name: &str) -> bool {
         let common = matches!(name, "kind" | "offset" | "mass");
         let with_wheels = self.wheel_mass > 0.0;
-        let flat = self.flat_length > 0.0;
-        let wheels = matches!(name, "wheel_mass" | "flat_length")
+        let wheels = name == "wheel_mass"
             || (name == "contact" && with_wheels)
             || (name == "contact_stiffness" && with_wheels && self.contact.is_linear())
-            || (name == "hertz_constant" && with_wheels && !self.contact.is_linear())
-            || (matches!(
-                name,
-                "flat_depth" | "flat_axle" | "flat_position" | "wheel_radius"
-            ) && flat);
+            || (name == "hertz_constant" && with_wheels && !self.contact.is_linear());
         common
             || match self.kind {
                 ModelKind::Force => false,

@@ -1,5 +1,5 @@
-//! A wheel flat (docs/THEORY.md §4.3): a flat of length ℓ and depth d on the
-//! wheel of one axle, which meets the rail once a revolution, every 2πR of
+//! A wheel flat (docs/THEORY.md §4.3), `[[track.defects]]` of kind `flat`: a
+//! flat of length ℓ and depth d on the wheel of one axle, which meets the rail once a revolution, every 2πR of
 //! travel. Under that wheel only, the irregularity gains the versed sine
 //!   r = (d/2)(1 − cos(2π s/ℓ)),  s = (x − x_f) mod 2πR < ℓ,
 //! with d = ℓ²/(16 R) unless given: the rounded flat of Newton & Clark
@@ -16,8 +16,6 @@ pub struct WheelFlat {
     pub length: f64,
     /// d, m (0: ℓ²/(16 R)).
     pub depth: f64,
-    /// The axle, 0 the front one.
-    pub axle: usize,
     /// x_f, m.
     pub position: f64,
     /// R, m.
@@ -62,7 +60,6 @@ mod tests {
         let f = WheelFlat {
             length: 0.05,
             depth: 0.0,
-            axle: 0,
             position: 2.0,
             radius: 0.46,
         };
