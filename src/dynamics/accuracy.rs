@@ -48,7 +48,7 @@ pub fn resolved_frequency(scenario: &Scenario, basis: &ModalBasis, rtol: f64) ->
         fastest = fastest.max(m.omega).max(mse);
     }
     fastest = fastest.max(scenario.irregularity_frequency());
-    fastest = fastest.max(contact_frequency(scenario, basis));
+    fastest = fastest.max(contact_frequency(scenario, basis, fastest));
     let speed = scenario.top_speed();
     if let Some(last) = basis.modes.last() {
         fastest = fastest.max(last.gamma / basis.length * speed);
@@ -64,7 +64,9 @@ pub fn resolved_frequency(scenario: &Scenario, basis: &ModalBasis, rtol: f64) ->
 /// (1e9 N/m) makes it the fastest frequency of all, and the coupling must
 /// resolve it; the paper's soft suspensions beat below the lowest modal
 /// frequency, and do not change the step.
-fn contact_frequency(scenario: &Scenario, basis: &ModalBasis) -> f64 {
+/// Springs that cannot beat faster than `floor` (by the bound Σ_i max φ_i²
+/// ≤ 6.25 Σ_i a_i², a_i a mode's amplitude) are not evaluated.
+fn contact_frequency(scenario: &Scenario, basis: &ModalBasis, floor: f64) -> f64 {
     let g = scenario.analysis.gravity;
     // (k, a²/m) of every spring contact.
     let mut wheels = Vec::new();
@@ -87,6 +89,12 @@ fn contact_frequency(scenario: &Scenario, basis: &ModalBasis) -> f64 {
             }
         }
     }
+    let bound: f64 = basis
+        .modes
+        .iter()
+        .map(|m| 6.25 * m.shape.amplitude * m.shape.amplitude)
+        .sum();
+    wheels.retain(|(k, inv_m)| k * (inv_m + bound) > floor * floor);
     if wheels.is_empty() {
         return 0.0;
     }
@@ -136,13 +144,20 @@ fn excited_frequency(basis: &ModalBasis, speed: f64, rtol: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The fast scheme's step for `rtol`.
+/// The fast scheme's step for `rtol`: θ/Ω, and never more than
+/// [`THETA_AT_1E4`] over a contact spring's beating, whatever the tolerance
+/// (the collocation of a stiff contact is unstable beyond ~1.5 of it: an
+/// oscillator at 1e5 rad/s explodes at rtol 1e-2).
 pub fn accuracy_step(scenario: &Scenario, basis: &ModalBasis, rtol: f64) -> f64 {
     let theta = THETA_AT_1E4 * (rtol / 1e-4).cbrt();
     let mut dt = scenario.travel_time() / MIN_STEPS_PER_TRANSIT;
     let fastest = resolved_frequency(scenario, basis, rtol);
     if fastest > 0.0 {
         dt = dt.min(theta / fastest);
+    }
+    let beating = contact_frequency(scenario, basis, THETA_AT_1E4 / dt);
+    if beating > 0.0 {
+        dt = dt.min(THETA_AT_1E4 / beating);
     }
     if let Some(cap) = scenario.analysis.max_step {
         dt = dt.min(cap);

@@ -69,8 +69,27 @@ pub struct FastStepper<'a> {
     /// Known (q, q̇) at nodes 1 and 2: [node-1][i].
     known_q: [Vec<f64>; 2],
     known_qd: [Vec<f64>; 2],
-    /// F_c at the three nodes, per contact.
+    /// F_c at the three nodes, per contact: the force on the rail.
     forces: Vec<[f64; 3]>,
+    /// The suspension's force at the nodes, what the vehicle feels: F_c
+    /// itself, but for a rigid wheel F_c − m_w (g − ẅ).
+    spring_forces: Vec<[f64; 3]>,
+    /// Per contact with a rigid wheel: its m_w and its rail force's unknown
+    /// (a row pair after the springs').
+    rigid: Vec<Option<(f64, usize)>>,
+    /// The unknown of each contact's rail force: its spring's, or a rigid
+    /// wheel's own (None for a constant force).
+    rail_unknown: Vec<Option<usize>>,
+    /// Υ_c (ẋ² φ″_i + ẍ φ′_i) at the nodes, like `phi` (rigid wheels only).
+    ddphi: Vec<f64>,
+    /// q̈ of the free response at nodes 1 and 2: [node-1][i].
+    known_acc: [Vec<f64>; 2],
+    /// r̈ under each contact at the nodes (rigid wheels only).
+    surface_acc: Vec<[f64; 3]>,
+    /// The node-0 solve of the rigid wheels' rail forces.
+    start_system: DMatrix<f64>,
+    start_rhs: DVector<f64>,
+    start_pivots: Vec<usize>,
     /// −k r − c ṙ of each spring contact at the three nodes (the irregularity).
     surface: Vec<[f64; 3]>,
     system: DMatrix<f64>,
@@ -136,7 +155,18 @@ impl<'a> FastStepper<'a> {
         }
         let (unknown, springs) = model.spring_numbers();
         let nc = model.contacts.len();
-        let mut hertz_rows = vec![None; 2 * springs];
+        let mut rigid = vec![None; nc];
+        let mut rail_unknown = unknown.clone();
+        let mut wheels = 0;
+        for (c, cm) in model.contacts.iter().enumerate() {
+            if let Some(mw) = cm.spring.as_ref().and_then(|s| s.rigid_wheel) {
+                rigid[c] = Some((mw, springs + wheels));
+                rail_unknown[c] = Some(springs + wheels);
+                wheels += 1;
+            }
+        }
+        let unknowns = springs + wheels;
+        let mut hertz_rows = vec![None; 2 * unknowns];
         let mut force_scale: f64 = 0.0;
         for (c, u) in model.contacts.iter().zip(&unknown) {
             let (Some(s), Some(u)) = (&c.spring, u) else {
@@ -171,19 +201,28 @@ impl<'a> FastStepper<'a> {
             known_qd: [vec![0.0; m], vec![0.0; m]],
             forces: vec![[0.0; 3]; nc],
             surface: vec![[0.0; 3]; nc],
-            system: DMatrix::zeros(2 * springs, 2 * springs),
-            rhs: DVector::zeros(2 * springs),
-            pivots: vec![0; 2 * springs],
+            spring_forces: vec![[0.0; 3]; nc],
+            rigid,
+            rail_unknown,
+            ddphi: vec![0.0; nc * 3 * m],
+            known_acc: [vec![0.0; m], vec![0.0; m]],
+            surface_acc: vec![[0.0; 3]; nc],
+            start_system: DMatrix::zeros(wheels, wheels),
+            start_rhs: DVector::zeros(wheels),
+            start_pivots: vec![0; wheels],
+            system: DMatrix::zeros(2 * unknowns, 2 * unknowns),
+            rhs: DVector::zeros(2 * unknowns),
+            pivots: vec![0; 2 * unknowns],
             vehicle_scratch: vec![0.0; widest],
             end_forces: vec![0.0; nc],
             g: [vec![0.0; m], vec![0.0; m], vec![0.0; m]],
             coef_k: vec![0.0; nc * 2 * m],
             coef_c: vec![0.0; nc * 2 * m],
             hertz_rows,
-            base: DMatrix::zeros(2 * springs, 2 * springs),
-            known: DVector::zeros(2 * springs),
-            diagonal_influence: vec![0.0; 2 * springs],
-            trial: vec![0.0; 2 * springs],
+            base: DMatrix::zeros(2 * unknowns, 2 * unknowns),
+            known: DVector::zeros(2 * unknowns),
+            diagonal_influence: vec![0.0; 2 * unknowns],
+            trial: vec![0.0; 2 * unknowns],
             force_scale: force_scale.max(f64::MIN_POSITIVE),
             hertz_any: model.has_hertz(),
             sub_ops: BlockOperators::default(),
@@ -280,6 +319,142 @@ impl<'a> FastStepper<'a> {
         }
     }
 
+    /// Υ (ẋ² φ″ + ẍ φ′) and r̈ of the rigid wheels at the three nodes.
+    fn rigid_node_shapes(&mut self, t: f64, h: f64, contact: &[bool]) {
+        let m = self.m;
+        let model = self.model;
+        for c in 0..model.contacts.len() {
+            if self.rigid[c].is_none() {
+                continue;
+            }
+            for (l, tl) in [t, t + 0.5 * h, t + h].into_iter().enumerate() {
+                self.surface_acc[c][l] = model.irregularity_acceleration(c, tl);
+                let out = &mut self.ddphi[(c * 3 + l) * m..(c * 3 + l + 1) * m];
+                if !contact[c] {
+                    out.fill(0.0);
+                    continue;
+                }
+                let (_, v, a) = model.transit.motion(tl);
+                model
+                    .basis
+                    .eval_into(model.position(c, tl), &mut self.scratch);
+                for (o, s) in out.iter_mut().zip(&self.scratch) {
+                    *o = v * v * s.curvature + a * s.slope;
+                }
+            }
+        }
+    }
+
+    /// The rigid wheels' rail forces at node 0 from the state:
+    /// F_r = F_s + m_w (g − r̈ − ü_c), ü_c = Σ φ_i (a_i·y_i + Σ_d φ_di F_r,d)
+    /// + 2 ẋ φ′_i q̇_i + (ẋ² φ″_i + ẍ φ′_i) q_i: (I + m_w Φ_cᵀΦ_d) F_r = rhs.
+    fn rigid_start_forces(&mut self) {
+        let (m, b) = (self.m, self.b);
+        let nc = self.model.contacts.len();
+        let springs = self.start_rhs.len();
+        if springs == 0 {
+            return;
+        }
+        let node = |c: usize| (c * 3) * m..(c * 3 + 1) * m;
+        for c in 0..nc {
+            let Some((mw, r)) = self.rigid[c] else {
+                continue;
+            };
+            let row = r - (self.rhs.len() / 2 - springs);
+            let (phi, dphi, ddphi) = (
+                &self.phi[node(c)],
+                &self.dphi[node(c)],
+                &self.ddphi[node(c)],
+            );
+            let mut acc = 0.0;
+            for (i, y) in self.modes.chunks_exact(b).enumerate() {
+                let a = dot(&self.ops.modes.acc_row[i * b..(i + 1) * b], y);
+                acc += phi[i] * a + 2.0 * dphi[i] * y[1] + ddphi[i] * y[0];
+            }
+            let mut rhs =
+                self.spring_forces[c][0] + mw * (self.model.gravity - self.surface_acc[c][0] - acc);
+            for d in 0..nc {
+                let coupling = mw * dot(phi, &self.phi[node(d)]);
+                match self.rigid[d] {
+                    Some((_, rd)) => {
+                        self.start_system[(row, rd - (self.rhs.len() / 2 - springs))] = coupling
+                    }
+                    None => rhs -= coupling * self.forces[d][0],
+                }
+            }
+            self.start_system[(row, row)] += 1.0;
+            self.start_rhs[row] = rhs;
+        }
+        if solve_in_place(
+            &mut self.start_system,
+            &mut self.start_rhs,
+            &mut self.start_pivots,
+        ) {
+            for c in 0..nc {
+                if let Some((_, r)) = self.rigid[c] {
+                    let f = self.start_rhs[r - (self.rhs.len() / 2 - springs)];
+                    self.forces[c] = [f, f, f];
+                }
+            }
+        }
+    }
+
+    /// The row of the rigid wheel c's rail force at node j (its rail unknown
+    /// r): F_r,j − F_s,j − Σ_{d,l} B(c,j;d,l) F_r,d,l = m_w (g − r̈ − known ü)
+    /// with B(c,j;d,l) = −m_w Σ_i [φ_ci (w_a,jl + δ_jl) + 2 ẋφ′_ci w_q̇,jl
+    /// + (ẋ²φ″ + ẍφ′)_ci w_q,jl] φ_di,l (node-0 and constant forces known).
+    fn rigid_rows(&mut self, c: usize, mw: f64, r: usize) {
+        let m = self.m;
+        let nc = self.model.contacts.len();
+        for j in 1..=2 {
+            let row = 2 * r + (j - 1);
+            let at = (c * 3 + j) * m..(c * 3 + j + 1) * m;
+            let (phi, dphi, ddphi) = (
+                &self.phi[at.clone()],
+                &self.dphi[at.clone()],
+                &self.ddphi[at],
+            );
+            let (q, qd, qa) = (
+                &self.known_q[j - 1],
+                &self.known_qd[j - 1],
+                &self.known_acc[j - 1],
+            );
+            let mut acc = 0.0;
+            for i in 0..m {
+                acc += phi[i] * qa[i] + 2.0 * dphi[i] * qd[i] + ddphi[i] * q[i];
+            }
+            let mut known = mw * (self.model.gravity - self.surface_acc[c][j] - acc);
+            for k in 0..self.rhs.len() {
+                self.system[(row, k)] = 0.0;
+            }
+            let u = self.unknown[c].expect("a rigid wheel's spring");
+            self.system[(row, 2 * u + (j - 1))] = -1.0;
+            for d in 0..nc {
+                for l in 0..3 {
+                    let node = (d * 3 + l) * m;
+                    let phi_d = &self.phi[node..node + m];
+                    let ops = &self.ops.modes;
+                    let mut b = 0.0;
+                    for i in 0..m {
+                        let direct = if j == l { 1.0 } else { 0.0 };
+                        let coef = phi[i] * (ops.w_a[j][l][i] + direct)
+                            + 2.0 * dphi[i] * ops.w_qd[j][l][i]
+                            + ddphi[i] * ops.w_q[j][l][i];
+                        b += coef * phi_d[i];
+                    }
+                    let b = -mw * b;
+                    match (l, self.rail_unknown[d]) {
+                        (1 | 2, Some(col)) => self.system[(row, 2 * col + (l - 1))] -= b,
+                        _ => known += b * self.forces[d][l],
+                    }
+                }
+            }
+            self.diagonal_influence[row] = -self.system[(row, row)];
+            self.system[(row, row)] += 1.0;
+            self.rhs[row] = known;
+        }
+    }
+
     /// u and du/dt under contact c at `node`, from mode blocks `modes`.
     fn kinematics(&self, modes: &[f64], c: usize, node: usize) -> (f64, f64) {
         let r = self.node(c, node);
@@ -340,8 +515,9 @@ impl<'a> FastStepper<'a> {
     }
 
     /// a(c,j; c',l) = c_c(s_j)ᵀ W_jl β_c'(s_l): the force at node j of spring
-    /// c produced by a unit force of contact c' at node l.
-    fn influence(&self, c: usize, j: usize, cp: usize, l: usize) -> f64 {
+    /// c produced by a unit force of contact c' at node l, as (through the
+    /// vehicle, the suspension's force; through the rail, the rail force).
+    fn influence_parts(&self, c: usize, j: usize, cp: usize, l: usize) -> (f64, f64) {
         let m = self.m;
         let contact = &self.model.contacts[c];
         let s = contact.spring.as_ref().expect("a spring contact");
@@ -365,7 +541,14 @@ impl<'a> FastStepper<'a> {
         for i in 0..m {
             sum += phi_l[i] * (ck[i] * wq[i] + cc[i] * wqd[i]);
         }
-        a - sum
+        (a, -sum)
+    }
+
+    /// The influence of contact c' at node l on spring c at node j, when its
+    /// suspension and rail forces are one (no rigid wheels).
+    fn influence(&self, c: usize, j: usize, cp: usize, l: usize) -> f64 {
+        let (vehicle, rail) = self.influence_parts(c, j, cp, l);
+        vehicle + rail
     }
 
     /// c_c(s_j)ᵀ times the known part of Y(s_j).
@@ -395,7 +578,21 @@ impl<'a> FastStepper<'a> {
             4 => self.free_modes::<4>(),
             _ => self.free_modes_any(),
         }
+        if !self.start_rhs.is_empty() {
+            self.free_accelerations();
+        }
         self.free_vehicles();
+    }
+
+    /// q̈ of the modes' free response at nodes 1 and 2 (for rigid wheels).
+    fn free_accelerations(&mut self) {
+        let b = self.b;
+        let ops = &self.ops.modes;
+        for (i, y) in self.modes.chunks_exact(b).enumerate() {
+            self.known_acc[0][i] = dot(&ops.e_half_acc[i * b..(i + 1) * b], y);
+            let next = &self.next_modes[i * b..(i + 1) * b];
+            self.known_acc[1][i] = dot(&ops.acc_row[i * b..(i + 1) * b], next);
+        }
     }
 
     /// The modes' free response at nodes 1 and 2 for blocks of size B.
@@ -473,6 +670,82 @@ impl<'a> FastStepper<'a> {
         if self.rhs.is_empty() {
             return true;
         }
+        if self.start_rhs.is_empty() {
+            self.spring_rows();
+        } else {
+            self.spring_rows_with_rigid_wheels();
+            for c in 0..nc {
+                if let Some((mw, r)) = self.rigid[c] {
+                    self.rigid_rows(c, mw, r);
+                }
+            }
+        }
+        let solved = if self.hertz_rows.iter().any(Option::is_some) {
+            // A = I − system exactly: the diagonal's 1 was added to −a_rr.
+            let n = self.rhs.len();
+            for r in 0..n {
+                for k in 0..n {
+                    self.base[(r, k)] = -self.system[(r, k)];
+                }
+                self.base[(r, r)] = self.diagonal_influence[r];
+            }
+            self.newton()
+        } else {
+            solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots)
+        };
+        if !solved {
+            return false;
+        }
+        for c in 0..nc {
+            if let Some(u) = self.unknown[c] {
+                self.spring_forces[c][1] = self.rhs[2 * u];
+                self.spring_forces[c][2] = self.rhs[2 * u + 1];
+            }
+            if let Some(r) = self.rail_unknown[c] {
+                self.forces[c][1] = self.rhs[2 * r];
+                self.forces[c][2] = self.rhs[2 * r + 1];
+            }
+        }
+        true
+    }
+
+    /// The spring rows with the rigid wheels' rail forces as unknowns of
+    /// their own: the suspension's columns through the vehicle, the rail
+    /// force's through the rail.
+    fn spring_rows_with_rigid_wheels(&mut self) {
+        let nc = self.model.contacts.len();
+        for c in 0..nc {
+            let Some(u) = self.unknown[c] else { continue };
+            for j in 1..=2 {
+                let row = 2 * u + (j - 1);
+                for k in 0..self.rhs.len() {
+                    self.system[(row, k)] = 0.0;
+                }
+                let mut known = self.known_force(c, j);
+                for cp in 0..nc {
+                    let (vehicle, rail) = self.influence_parts(c, j, cp, 0);
+                    known += vehicle * self.spring_forces[cp][0] + rail * self.forces[cp][0];
+                    for l in 1..=2 {
+                        let (vehicle, rail) = self.influence_parts(c, j, cp, l);
+                        if let Some(up) = self.unknown[cp] {
+                            self.system[(row, 2 * up + (l - 1))] -= vehicle;
+                        }
+                        match self.rail_unknown[cp] {
+                            Some(rp) => self.system[(row, 2 * rp + (l - 1))] -= rail,
+                            None => known += rail * self.forces[cp][l],
+                        }
+                    }
+                }
+                self.diagonal_influence[row] = -self.system[(row, row)];
+                self.system[(row, row)] += 1.0;
+                self.rhs[row] = known;
+            }
+        }
+    }
+
+    /// The spring rows when every contact's suspension and rail forces are one.
+    fn spring_rows(&mut self) {
+        let nc = self.model.contacts.len();
         for c in 0..nc {
             let Some(u) = self.unknown[c] else { continue };
             for j in 1..=2 {
@@ -498,29 +771,6 @@ impl<'a> FastStepper<'a> {
                 self.rhs[row] = known;
             }
         }
-        let solved = if self.hertz_rows.iter().any(Option::is_some) {
-            // A = I − system exactly: the diagonal's 1 was added to −a_rr.
-            let n = self.rhs.len();
-            for r in 0..n {
-                for k in 0..n {
-                    self.base[(r, k)] = -self.system[(r, k)];
-                }
-                self.base[(r, r)] = self.diagonal_influence[r];
-            }
-            self.newton()
-        } else {
-            solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots)
-        };
-        if !solved {
-            return false;
-        }
-        for c in 0..nc {
-            if let Some(u) = self.unknown[c] {
-                self.forces[c][1] = self.rhs[2 * u];
-                self.forces[c][2] = self.rhs[2 * u + 1];
-            }
-        }
-        true
     }
 
     /// The forces at nodes 1 and 2 with Hertz contacts among the springs,
@@ -624,7 +874,7 @@ impl<'a> FastStepper<'a> {
         for &c in &self.model.vehicles[v].springs {
             let s = self.model.contacts[c].spring.as_ref().expect("a spring");
             for l in 0..3 {
-                let f = self.forces[c][l];
+                let f = self.spring_forces[c][l];
                 for (t, w) in target
                     .iter_mut()
                     .zip(&self.ops.vehicles[v].spring[s.local][j][l])
@@ -673,6 +923,11 @@ impl FastStepper<'_> {
             let kin = self.kinematics(&self.modes, c, 0);
             let f0 = self.spring_force(&self.vehicle_state, c, kin, self.surface[c][0]);
             self.forces[c] = [f0, f0, f0];
+            self.spring_forces[c] = [f0, f0, f0];
+        }
+        if !self.start_rhs.is_empty() {
+            self.rigid_node_shapes(t, h, contact);
+            self.rigid_start_forces();
         }
         self.free_response();
         self.coefficients();
@@ -765,7 +1020,8 @@ impl Stepper for FastStepper<'_> {
             let state = &mut scratch[..size];
             state.copy_from_slice(&self.vehicle_known[0][at..at + size]);
             self.add_spring_response(v, 1, state);
-            out.vehicles[v].acceleration = self.body_acceleration(v, state, |c| self.forces[c][1]);
+            out.vehicles[v].acceleration =
+                self.body_acceleration(v, state, |c| self.spring_forces[c][1]);
         }
         self.vehicle_scratch = scratch;
         out.mark_vehicles(self.model);
@@ -793,8 +1049,15 @@ impl Stepper for FastStepper<'_> {
                 }
                 None => 0.0,
             };
-            let force = self.spring_force(&self.vehicle_state, c, kin, surface);
-            self.end_forces[c] = force;
+            let spring = self.spring_force(&self.vehicle_state, c, kin, surface);
+            self.end_forces[c] = spring;
+            // A rigid wheel's rail force is the step's end node's (before the
+            // first step, at rest, the suspension's and the wheel's weight).
+            let force = match self.rigid[c] {
+                Some(_) if self.ops.h > 0.0 => self.forces[c][2],
+                Some((mw, _)) => spring + mw * model.gravity,
+                None => spring,
+            };
             out.contacts[c] = ContactSample {
                 position: model.position(c, t),
                 in_contact: on,

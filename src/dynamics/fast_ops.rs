@@ -30,6 +30,12 @@ pub struct ModeOps {
     pub w_q: [[Vec<f64>; 3]; 3],
     /// See `w_q`.
     pub w_qd: [[Vec<f64>; 3]; 3],
+    /// The q̇-row of A_i (unscaled: −ω_i², −c_i, −κ_b), b per mode: q̈ = a·y + g.
+    pub acc_row: Vec<f64>,
+    /// a·W_jl e_q̇ per mode, [j][l][i]: what G(s_l) adds to q̈(s_j) through the state.
+    pub w_a: [[Vec<f64>; 3]; 3],
+    /// a·e^{A_i h/2}, b per mode: the free response's q̈ at the midpoint.
+    pub e_half_acc: Vec<f64>,
 }
 
 /// Operators of one vehicle's block (y, ẏ), A_v = [[0, I], [−M⁻¹K, −M⁻¹C]].
@@ -79,6 +85,9 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
         w_end: vec![0.0; 3 * m * b],
         w_q: [zeros(), zeros(), zeros()],
         w_qd: [zeros(), zeros(), zeros()],
+        acc_row: vec![0.0; m * b],
+        w_a: [zeros(), zeros(), zeros()],
+        e_half_acc: vec![0.0; m * b],
     };
     let mut work = PhiWorkspace::new(b, 3);
     let mut block = DMatrix::zeros(b, b);
@@ -99,6 +108,13 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
         }
         // Unscaled entry (r, c) of φ_k(X) is φ_k(X̃)(r, c)·s_c/s_r.
         let unscaled = |mat: &DMatrix<f64>, r: usize, c: usize| mat[(r, c)] * scale[c] / scale[r];
+        let acc = &mut ops.acc_row[i * b..(i + 1) * b];
+        acc[0] = -md.omega * md.omega;
+        acc[1] = -md.damping_rate;
+        for (bi, br) in model.branches.iter().enumerate() {
+            acc[2 + bi] = -br.kappa;
+        }
+        let acc: Vec<f64> = acc.to_vec();
         for (j, at, coeffs) in NODES {
             work.compute(&(&block * (at * h)));
             for r in 0..b {
@@ -106,8 +122,11 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
                     let e = unscaled(&work.phi[0], r, c);
                     if j == 2 {
                         ops.e_full[(i * b + r) * b + c] = e;
-                    } else if r < 2 {
-                        ops.e_half[(i * 2 + r) * b + c] = e;
+                    } else {
+                        if r < 2 {
+                            ops.e_half[(i * 2 + r) * b + c] = e;
+                        }
+                        ops.e_half_acc[i * b + c] += acc[r] * e;
                     }
                 }
             }
@@ -119,6 +138,7 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
                 };
                 ops.w_q[j][l][i] = column(0);
                 ops.w_qd[j][l][i] = column(1);
+                ops.w_a[j][l][i] = (0..b).map(|r| acc[r] * column(r)).sum();
                 if j == 2 {
                     for r in 0..b {
                         ops.w_end[(l * m + i) * b + r] = column(r);

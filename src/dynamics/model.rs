@@ -71,6 +71,9 @@ pub struct Spring {
     /// Some(C_H): a Hertz contact F = C_H max(δ, 0)^{3/2} with δ = aᵀy − u − r
     /// (`stiffness` its secant at the static load, `damping` 0).
     pub hertz: Option<f64>,
+    /// Some(m_w): a rigid wheel under it rides the rail (w = u + r), and the
+    /// rail feels F + m_w (g − ü_c − r̈) (docs/THEORY.md §4.4).
+    pub rigid_wheel: Option<f64>,
     /// Its place among the owning vehicle's springs.
     pub local: usize,
 }
@@ -145,6 +148,7 @@ fn register_contacts(
                 stiffness: k,
                 damping,
                 hertz,
+                rigid_wheel,
             } => {
                 let a = DVector::from_column_slice(attach);
                 k_tot += &a * a.transpose() * *k;
@@ -156,6 +160,7 @@ fn register_contacts(
                     stiffness: *k,
                     damping: *damping,
                     hertz: *hertz,
+                    rigid_wheel: *rigid_wheel,
                     local,
                 };
                 (Some(spring), 0.0)
@@ -422,6 +427,32 @@ impl DynamicModel {
             slope += ds;
         }
         (r, slope * v)
+    }
+
+    /// True when some contact's wheel rides the rail rigidly.
+    pub fn has_rigid_wheels(&self) -> bool {
+        self.contacts
+            .iter()
+            .any(|c| c.spring.as_ref().is_some_and(|s| s.rigid_wheel.is_some()))
+    }
+
+    /// (r̈) under contact `c` at t: r″ ẋ² + r′ ẍ, m/s² (a step's jump is
+    /// not in it: a rigid wheel crosses it without the impulse).
+    pub fn irregularity_acceleration(&self, contact: usize, t: f64) -> f64 {
+        let (x, v, a) = self.transit.motion(t);
+        let at = x - self.contacts[contact].offset;
+        let (mut slope, mut curvature) = self.surface.slope_and_curvature(at);
+        for d in &self.defects {
+            let (s, k) = d.slope_and_curvature(at);
+            slope += s;
+            curvature += k;
+        }
+        for f in &self.contacts[contact].flats {
+            let (s, k) = f.slope_and_curvature(at);
+            slope += s;
+            curvature += k;
+        }
+        curvature * v * v + slope * a
     }
 
     /// True when some contact follows the Hertz law (and may lift).

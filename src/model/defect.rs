@@ -117,6 +117,20 @@ impl Defect {
         }
     }
 
+    /// (r′, r″) at x under every wheel: m/m and 1/m (a step's is a jump,
+    /// not in it).
+    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
+        let s = x - self.position;
+        match self.kind {
+            DefectKind::Dip if (0.0..=self.length).contains(&s) => {
+                let k = 2.0 * std::f64::consts::PI / self.length;
+                let (sin, cos) = (k * s).sin_cos();
+                (0.5 * self.depth * k * sin, 0.5 * self.depth * k * k * cos)
+            }
+            _ => (0.0, 0.0),
+        }
+    }
+
     /// The wavelength it forces the wheels at, m: a dip's or a flat's
     /// length (a step has none: the contact's own frequency sets the step).
     pub fn wavelength(&self) -> Option<f64> {

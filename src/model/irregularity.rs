@@ -251,6 +251,36 @@ impl Surface {
         }
     }
 
+    /// (r′, r″) at x: m/m and 1/m (the spline's r″ is linear between its
+    /// points; 0 outside its range, where it is held).
+    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
+        match self {
+            Surface::Smooth => (0.0, 0.0),
+            Surface::Sine {
+                amplitude,
+                wavenumber,
+            } => {
+                let (s, c) = (wavenumber * x).sin_cos();
+                (
+                    amplitude * wavenumber * c,
+                    -amplitude * wavenumber * wavenumber * s,
+                )
+            }
+            Surface::Spline {
+                x: xs, curvature, ..
+            } => {
+                let n = xs.len();
+                if x <= xs[0] || x >= xs[n - 1] {
+                    return (0.0, 0.0);
+                }
+                let j = xs.partition_point(|&v| v <= x).clamp(1, n - 1) - 1;
+                let h = xs[j + 1] - xs[j];
+                let (a, b) = ((xs[j + 1] - x) / h, (x - xs[j]) / h);
+                (self.at(x).1, a * curvature[j] + b * curvature[j + 1])
+            }
+        }
+    }
+
     /// True when r ≡ 0.
     pub fn is_smooth(&self) -> bool {
         matches!(self, Surface::Smooth)

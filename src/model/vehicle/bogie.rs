@@ -61,6 +61,7 @@ impl Bogie {
                     stiffness: self.stiffness,
                     damping: self.damping,
                     hertz: None,
+                    rigid_wheel: None,
                 },
             }
         };

@@ -38,6 +38,9 @@ pub enum Coupling {
         /// (`contact.rs`); `stiffness` is then its secant at the static load
         /// and `damping` 0.
         hertz: Option<f64>,
+        /// Some(m_w): an unsprung wheel of mass m_w rides the rail rigidly
+        /// under the spring (w = u + r), so the rail feels F + m_w (g − ẅ).
+        rigid_wheel: Option<f64>,
     },
 }
 
@@ -134,8 +137,8 @@ impl VehicleDynamics {
     }
 
     /// The static load of each contact on rigid ground, N: the spring's
-    /// compression under the weight, k aᵀy_0 with K_tot y_0 = M g_t, or the
-    /// constant force.
+    /// compression under the weight, k aᵀy_0 with K_tot y_0 = M g_t (and a
+    /// rigid wheel's weight m_w g), or the constant force.
     pub fn static_loads(&self, gravity: f64) -> Vec<f64> {
         let n = self.len();
         let rest = if n == 0 {
@@ -155,7 +158,10 @@ impl VehicleDynamics {
             .map(|c| match &c.coupling {
                 Coupling::Force { load } => *load,
                 Coupling::Spring {
-                    attach, stiffness, ..
+                    attach,
+                    stiffness,
+                    rigid_wheel,
+                    ..
                 } => {
                     stiffness
                         * attach
@@ -163,6 +169,7 @@ impl VehicleDynamics {
                             .zip(rest.iter())
                             .map(|(a, y)| a * y)
                             .sum::<f64>()
+                        + rigid_wheel.unwrap_or(0.0) * gravity
                 }
             })
             .collect()

@@ -49,6 +49,19 @@ impl WheelFlat {
     }
 }
 
+impl WheelFlat {
+    /// (r′, r″) under the wheel when it is at x: m/m and 1/m.
+    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
+        let s = (x - self.position).rem_euclid(self.circumference());
+        if s >= self.length {
+            return (0.0, 0.0);
+        }
+        let (d, k) = (self.depth(), 2.0 * std::f64::consts::PI / self.length);
+        let (sin, cos) = (k * s).sin_cos();
+        (0.5 * d * k * sin, 0.5 * d * k * k * cos)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

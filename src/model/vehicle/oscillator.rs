@@ -48,6 +48,7 @@ impl VehicleModel for Oscillator {
                         stiffness: self.stiffness(),
                         damping: self.damping(),
                         hertz: None,
+                        rigid_wheel: None,
                     },
                 }],
                 body: Some(0),

@@ -32,6 +32,24 @@ impl Wheels {
         self.mass > 0.0
     }
 
+    /// True when the wheels ride the rail rigidly: the linear law with no
+    /// contact stiffness (omitted or 0).
+    pub fn rides_rigidly(&self) -> bool {
+        self.present() && self.law.is_linear() && self.contact_stiffness == 0.0
+    }
+
+    /// `d` with a rigid wheel under each spring contact: no DOF of its own
+    /// (w = u + r), its mass marked on the contact, which the steppers add to
+    /// the rail's inertia there.
+    fn riding(&self, mut d: VehicleDynamics) -> VehicleDynamics {
+        for c in &mut d.contacts {
+            if let Coupling::Spring { rigid_wheel, .. } = &mut c.coupling {
+                *rigid_wheel = Some(self.mass);
+            }
+        }
+        d
+    }
+
     /// `d` with a wheel DOF under each spring contact: the spring's
     /// K += k (a − e_w)(a − e_w)ᵀ, C += c (a − e_w)(a − e_w)ᵀ, and the
     /// contact becomes the contact spring on e_w (for the Hertz law, its
@@ -40,6 +58,9 @@ impl Wheels {
     pub fn under(&self, d: VehicleDynamics, gravity: f64) -> VehicleDynamics {
         if !self.present() {
             return d;
+        }
+        if self.rides_rigidly() {
+            return self.riding(d);
         }
         let linear = self.with_contact(d, gravity);
         if self.law.is_linear() {
@@ -134,6 +155,7 @@ impl Wheels {
                     stiffness: contact_stiffness,
                     damping: 0.0,
                     hertz: hertz_mark,
+                    rigid_wheel: None,
                 },
             });
         }
