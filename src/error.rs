@@ -103,7 +103,7 @@ impl Error {
     ) -> Self {
         Error::InvalidValue {
             field: field.into(),
-            value: tidy_number(value.to_string()),
+            value: crate::files::clip(&tidy_number(value.to_string())),
             allowed: allowed.into(),
         }
     }
@@ -113,6 +113,16 @@ impl Error {
         Error::Io {
             path: path.display().to_string(),
             message: e.to_string(),
+        }
+    }
+
+    /// A parse error of `source_name`, each line of `message` cut to its
+    /// first 200 characters (a parser may quote a whole line of the input).
+    pub fn parse(source_name: impl Into<String>, message: &str) -> Self {
+        let message: Vec<String> = message.lines().map(crate::files::clip).collect();
+        Error::Parse {
+            source_name: source_name.into(),
+            message: message.join("\n"),
         }
     }
 

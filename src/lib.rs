@@ -27,6 +27,7 @@ pub mod atomic;
 pub mod cli;
 pub mod dynamics;
 pub mod error;
+pub mod files;
 pub mod modal;
 pub mod model;
 pub mod report;

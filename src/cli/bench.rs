@@ -60,7 +60,7 @@ fn solver_ms(
 
 /// The machine, from /proc/cpuinfo where there is one.
 pub fn machine() -> String {
-    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+    let cpu = crate::files::read_text(std::path::Path::new("/proc/cpuinfo"), 1 << 20)
         .ok()
         .and_then(|t| {
             t.lines()

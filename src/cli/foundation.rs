@@ -9,6 +9,7 @@ use serde_json::json;
 
 use super::args::{FitArgs, FitFormat, FoundationAction, FoundationArgs, MaterialArgs};
 use crate::error::{Error, Result};
+use crate::files::MAX_DATA_BYTES;
 use crate::model::fit::{Fit, GRID_REACH, fit_law, refine};
 use crate::model::limits::MAX_MATERIAL_POINTS;
 use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
@@ -44,7 +45,17 @@ fn pad_geometry(text: &str) -> Result<PadGeometry> {
 
 fn fit(args: &FitArgs) -> Result<String> {
     let name = args.file.display().to_string();
-    let text = std::fs::read_to_string(&args.file).map_err(|e| Error::io(&args.file, &e))?;
+    // A file that cannot be read is bad input (exit 2), as a preset is.
+    let text = crate::files::read_text(&args.file, MAX_DATA_BYTES).map_err(|e| {
+        Error::invalid(
+            &name,
+            e,
+            format!(
+                "a readable regular file of UTF-8 text, at most {} ({DATA_HEADER} rows)",
+                crate::files::bytes(MAX_DATA_BYTES)
+            ),
+        )
+    })?;
     let raw = parse_data(&text, &name)?;
     let pad = args.pad.as_deref().map(pad_geometry).transpose()?;
     let data = pad.map_or_else(|| raw.clone(), |p| p.apply(&raw));

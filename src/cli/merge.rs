@@ -12,6 +12,8 @@ use serde::de::DeserializeOwned;
 use super::args::MergeArgs;
 use super::sweep::{SweepDefinition, SweepDocument, write_heatmap, write_json};
 use crate::error::{Error, Result};
+use crate::files::{MAX_DATA_BYTES, bytes, read_text};
+use crate::model::limits::MAX_MERGE_BYTES;
 use crate::report::parse_comment;
 use crate::study::merge::SHARDS;
 use crate::study::{
@@ -20,11 +22,14 @@ use crate::study::{
 
 fn read(path: &Path) -> Result<String> {
     // A part that cannot be read is a bad argument (exit 2), like a gap.
-    std::fs::read_to_string(path).map_err(|e| {
+    read_text(path, MAX_DATA_BYTES).map_err(|e| {
         Error::invalid(
             path.display().to_string(),
             format!("unreadable ({e})"),
-            "a readable part of a sweep",
+            format!(
+                "a readable part of a sweep: a regular file of UTF-8 text, at most {}",
+                bytes(MAX_DATA_BYTES)
+            ),
         )
     })
 }
@@ -39,11 +44,23 @@ fn not_a_part(source: &str, what: &str) -> Error {
 
 /// Merge and print.
 pub fn merge(args: &MergeArgs) -> Result<String> {
-    let texts: Vec<(String, String)> = args
-        .files
-        .iter()
-        .map(|p| Ok((p.display().to_string(), read(p)?)))
-        .collect::<Result<_>>()?;
+    if let Some(path) = &args.svg {
+        super::output::check("--svg", path)?;
+    }
+    let mut texts: Vec<(String, String)> = Vec::new();
+    let mut total = 0u64;
+    for p in &args.files {
+        let text = read(p)?;
+        total += text.len() as u64;
+        if total > MAX_MERGE_BYTES {
+            return Err(Error::invalid(
+                SHARDS,
+                format!("{} parts and more", texts.len() + 1),
+                format!("parts of at most {} together", bytes(MAX_MERGE_BYTES)),
+            ));
+        }
+        texts.push((p.display().to_string(), text));
+    }
     let json = texts[0].1.trim_start().starts_with('{');
     for (source, text) in &texts {
         if text.trim_start().starts_with('{') != json {

@@ -7,6 +7,7 @@ mod foundation;
 mod hints;
 mod merge;
 mod modes;
+mod output;
 mod presets;
 mod progress;
 mod receptance;
@@ -121,12 +122,8 @@ pub fn main() -> ExitCode {
     };
     match dispatch(cli) {
         Ok(Some((text, success))) => {
-            let mut out = std::io::stdout().lock();
-            if out
-                .write_all(text.as_bytes())
-                .and_then(|_| out.flush())
-                .is_err()
-            {
+            if let Err(why) = print(&text) {
+                complain(&format!("stdout: {why}; the output is lost"));
                 return ExitCode::from(1);
             }
             if success {
@@ -140,10 +137,30 @@ pub fn main() -> ExitCode {
             let library = e.downcast_ref::<Error>();
             let bad_input = library.is_some_and(Error::is_bad_input);
             match library {
-                Some(err) => eprintln!("railvib: error: {}", hints::describe(err)),
-                None => eprintln!("railvib: error: {e:#}"),
+                Some(err) => complain(&hints::describe(err)),
+                None => complain(&format!("{e:#}")),
             }
             ExitCode::from(if bad_input { 2 } else { 1 })
         }
     }
+}
+
+/// Write the whole of `text` to standard output, checked to the last byte
+/// (a closed stdout, a full device or a broken pipe is an error).
+fn print(text: &str) -> Result<(), String> {
+    if text.is_empty() {
+        return Ok(());
+    }
+    if output::stdout_closed() {
+        return Err("closed (started with >&-)".into());
+    }
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|_| out.flush())
+        .map_err(|e| e.to_string())
+}
+
+/// An error message on stderr (never a panic if stderr fails too).
+fn complain(message: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "railvib: error: {message}");
 }

@@ -4,8 +4,8 @@
 use serde_json::json;
 
 use super::args::{DataFormat, ReceptanceArgs};
+use super::output;
 use super::scenario::resolve;
-use crate::atomic::write_atomically;
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ReceptancePoint, receptance as compute};
 use crate::model::FoundationLaw;
@@ -68,6 +68,9 @@ pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
     let at = place("--at", args.at, 0.5 * l)?;
     let load_at = place("--load-at", args.load_at, at)?;
     let freqs = frequencies(args)?;
+    if let Some(path) = &args.svg {
+        output::check("--svg", path)?;
+    }
     let basis = ModalBasis::of(&s);
     let points = compute(&s, &basis, at, load_at, &freqs);
     if let Some(path) = &args.svg {
@@ -80,13 +83,7 @@ pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
             s.foundation.name()
         );
         let text = study_svg(&receptance_study(&points, &caption, args.log))?;
-        write_atomically(path, &text).map_err(|e| {
-            Error::invalid(
-                "--svg",
-                path.display(),
-                format!("a file path that can be written ({e})"),
-            )
-        })?;
+        output::write("--svg", path, &text)?;
     }
     Ok(match args.format {
         DataFormat::Json => {

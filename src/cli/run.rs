@@ -1,17 +1,16 @@
 //! `railvib run`: peaks for the exact method and MSE, as JSON, CSV or text,
 //! and time histories as CSV with `--history`.
 
-use std::fs;
 use std::path::Path;
 
 use super::args::{RunArgs, SolveArgs, TableFormat};
+use super::output;
 use super::scenario::resolve;
 use super::table;
-use crate::atomic::write_atomically;
 use crate::dynamics::{
     Control, History, RunOptions, RunReport, RunSummary, ScenarioRun, run_scenario,
 };
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::model::{Scenario, fields};
 use crate::report::{self, Provenance, Stamped};
 
@@ -30,7 +29,7 @@ pub fn options(solve: &SolveArgs, keep_history: bool) -> RunOptions {
 pub fn run(args: &RunArgs) -> Result<String> {
     let s = resolve(&args.scenario, args.solve.modes.as_deref(), args.solve.rtol)?;
     if let Some(path) = &args.history {
-        check_writable(path)?;
+        output::check("--history", path)?;
     }
     let opts = options(&args.solve, args.history.is_some());
     let result = run_scenario(&s, args.solve.method.into(), &opts, Control::default())?;
@@ -49,27 +48,6 @@ pub fn run(args: &RunArgs) -> Result<String> {
         TableFormat::Csv => provenance.stamp_csv(&csv_report(&result.report)),
         TableFormat::Text => text_report(&s, &result.report),
     })
-}
-
-fn history_error(path: &Path, e: std::io::Error) -> Error {
-    Error::invalid(
-        "--history",
-        path.display(),
-        format!("a file path that can be written ({e})"),
-    )
-}
-
-fn check_writable(path: &Path) -> Result<()> {
-    let exists = path.exists();
-    fs::OpenOptions::new()
-        .create(true)
-        .append(true)
-        .open(path)
-        .map_err(|e| history_error(path, e))?;
-    if !exists {
-        let _ = fs::remove_file(path);
-    }
-    Ok(())
 }
 
 /// The history CSV: t, x_v, then per method contact and midspan displacement,
@@ -140,7 +118,7 @@ fn write_history(
         row
     });
     let text = provenance.stamp_csv(&report::csv(&header, rows));
-    write_atomically(path, &text).map_err(|e| history_error(path, e))
+    output::write("--history", path, &text)
 }
 
 /// Each vehicle's column name (`vehicles0`) and its contacts' indices, when

@@ -3,8 +3,8 @@
 use std::path::Path;
 
 use super::args::{DataFormat, StudyArgs};
+use super::output;
 use super::progress::ProgressBar;
-use crate::atomic::write_atomically;
 use crate::dynamics::RunOptions;
 use crate::error::{Error, Result};
 use crate::report::{Provenance, Stamped};
@@ -31,15 +31,9 @@ fn compute(figure: Figure, args: &StudyArgs) -> Result<Study> {
     )
 }
 
-fn write_svg(path: &Path, figure: &Study) -> Result<()> {
+fn write_svg(flag: &str, path: &Path, figure: &Study) -> Result<()> {
     let text = study_svg(figure)?;
-    write_atomically(path, &text).map_err(|e| {
-        Error::invalid(
-            "--svg",
-            path.display(),
-            format!("a file path that can be written ({e})"),
-        )
-    })
+    output::write(flag, path, &text)
 }
 
 /// Compute and format.
@@ -59,16 +53,22 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
                 format!("a directory that can be created ({e})"),
             )
         })?;
+        for f in Figure::ALL {
+            output::check("--svg-dir", &dir.join(format!("{}.svg", f.name())))?;
+        }
         let mut out = String::new();
         for f in Figure::ALL {
             let s = compute(f, args)?;
             let path = dir.join(format!("{}.svg", f.name()));
-            write_svg(&path, &s)?;
+            write_svg("--svg-dir", &path, &s)?;
             out.push_str(&format!("{}\n", path.display()));
         }
         return Ok(out);
     }
     if args.figure == mse_speed::NAME {
+        if let Some(path) = &args.svg {
+            output::check("--svg", path)?;
+        }
         let bar = ProgressBar::new(&format!("study {}", mse_speed::NAME), args.quiet);
         let progress = |done: usize, total: usize| bar.update(done, total);
         let options = RunOptions {
@@ -97,6 +97,9 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
             "only with `study all` (for one figure use --svg FILE)",
         ));
     }
+    if let Some(path) = &args.svg {
+        output::check("--svg", path)?;
+    }
     let s = compute(figure, args)?;
     finish(&s, args)
 }
@@ -104,7 +107,7 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
 /// Write the SVG if asked, and format the study for stdout.
 fn finish(s: &Study, args: &StudyArgs) -> Result<String> {
     if let Some(path) = &args.svg {
-        write_svg(path, s)?;
+        write_svg("--svg", path, s)?;
     }
     // A study varies its parameters around the paper's case: its hash is that case's.
     let provenance = Provenance::of(&paper_case());

@@ -12,10 +12,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::args::{DataFormat, PeakArg, Quantity, SweepArgs};
+use super::output;
 use super::progress::ProgressBar;
 use super::run::options;
 use super::scenario::resolve;
-use crate::atomic::write_atomically;
 use crate::error::{Error, Result};
 use crate::report::{self, Provenance};
 use crate::study::grid::{GridSpec, PeakGrid, grid_peaks};
@@ -220,6 +220,16 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         format: args.format,
     };
     let part = out.shard.unwrap_or(Shard::WHOLE);
+    if let Some(path) = &args.svg {
+        if y.is_some() && !part.is_whole() {
+            return Err(Error::invalid(
+                "--svg",
+                path.display(),
+                "a whole map: `railvib merge --svg FILE` draws the merged parts",
+            ));
+        }
+        output::check("--svg", path)?;
+    }
     let label = match &y {
         Some(y) => format!("map {} × {}", spec.param, y.param),
         None => format!("sweep {}", spec.param),
@@ -241,13 +251,6 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         let grid = GridSpec { x: spec, y };
         let result = grid_peaks(&s, &grid, part, how)?;
         if let Some(path) = &args.svg {
-            if !part.is_whole() {
-                return Err(Error::invalid(
-                    "--svg",
-                    path.display(),
-                    "a whole map: `railvib merge --svg FILE` draws the merged parts",
-                ));
-            }
             write_heatmap(path, &grid, &result, args.map)?;
         }
         let table = grid_csv(&result);
@@ -275,10 +278,7 @@ pub fn write_heatmap(
     peak: PeakArg,
 ) -> Result<()> {
     let svg = heatmap_svg(grid, result, map_field(peak))?;
-    write_atomically(path, &svg).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })
+    output::write("--svg", path, &svg)
 }
 
 fn map_field(arg: PeakArg) -> MapField {

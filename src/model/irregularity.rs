@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::model::named::named_options;
 
+use super::limits::MAX_PROFILE_ROWS;
 use super::psd::{Band, Spectrum, draw};
 
 /// The kinds of irregularity.
@@ -144,8 +145,16 @@ impl Surface {
                     file: irr.file.clone(),
                     expected,
                 };
-                let text = std::fs::read_to_string(&irr.file)
-                    .map_err(|e| refused(format!("a readable CSV file of x_m,r_m rows ({e})")))?;
+                let text = crate::files::read_text(
+                    std::path::Path::new(&irr.file),
+                    crate::files::MAX_DATA_BYTES,
+                )
+                .map_err(|e| {
+                    refused(format!(
+                        "a readable CSV file of x_m,r_m rows, at most {} ({e})",
+                        crate::files::bytes(crate::files::MAX_DATA_BYTES)
+                    ))
+                })?;
                 let (x, r) = parse_profile(&text).map_err(|why| {
                     refused(format!(
                         "a CSV of x_m,r_m rows, x increasing, at least 2 ({why})"
@@ -279,6 +288,9 @@ fn parse_profile(text: &str) -> std::result::Result<(Vec<f64>, Vec<f64>), String
         };
         match (a.parse::<f64>(), b.parse::<f64>()) {
             (Ok(a), Ok(b)) if a.is_finite() && b.is_finite() => {
+                if x.len() == MAX_PROFILE_ROWS {
+                    return Err(format!("more than {MAX_PROFILE_ROWS} rows"));
+                }
                 if x.last().is_some_and(|&p| a <= p) {
                     return Err(format!("line {}: x = {a} does not increase", n + 1));
                 }

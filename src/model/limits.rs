@@ -28,3 +28,10 @@ pub const MAX_RECEPTANCE_POINTS: usize = 100_000;
 pub const MAX_MATERIAL_POINTS: usize = 10_000;
 /// Most (points × modes) a modes sweep may tabulate.
 pub const MAX_MODE_SWEEP_CELLS: usize = 200_000;
+/// Most rows of a profile file (`[track.irregularity] kind = "profile"`).
+pub const MAX_PROFILE_ROWS: usize = 1_000_000;
+/// Most rows of fit data (`foundation fit`): the fit's cost grows with
+/// rows × branches, and `--refine` repeats it.
+pub const MAX_FIT_ROWS: usize = 10_000;
+/// Most bytes of all the parts one merge reads together (256 MiB).
+pub const MAX_MERGE_BYTES: u64 = 256 << 20;

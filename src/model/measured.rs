@@ -3,6 +3,7 @@
 //! the conversion of a pad material's modulus to a foundation modulus per
 //! metre of rail (docs/THEORY.md §2.2).
 
+use super::limits::MAX_FIT_ROWS;
 use crate::error::{Error, Result};
 
 /// One measured point.
@@ -79,6 +80,15 @@ pub fn parse_data(text: &str, source: &str) -> Result<Vec<DataPoint>> {
                 at("loss_factor"),
                 cells[2],
                 "a loss factor ≥ 0",
+            ));
+        }
+        if points.len() == MAX_FIT_ROWS {
+            return Err(Error::invalid(
+                format!("{source} line {}", index + 1),
+                format!("row {}", MAX_FIT_ROWS + 1),
+                format!(
+                    "at most {MAX_FIT_ROWS} rows of data (the fit's work grows with rows × branches)"
+                ),
             ));
         }
         if let Some(prev) = points.last()

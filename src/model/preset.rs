@@ -66,10 +66,8 @@ pub struct PresetEntry {
 /// Parse a scenario from TOML text and validate it. `source_name` names the
 /// text in messages (a path or a preset name).
 pub fn parse_scenario(text: &str, source_name: &str) -> Result<Scenario> {
-    let scenario: Scenario = toml::from_str(text).map_err(|e| Error::Parse {
-        source_name: source_name.to_string(),
-        message: describe_toml_error(text, &e),
-    })?;
+    let scenario: Scenario = toml::from_str(text)
+        .map_err(|e| Error::parse(source_name, &describe_toml_error(text, &e)))?;
     scenario.validate()?;
     Ok(scenario)
 }
@@ -177,8 +175,7 @@ fn list_user_presets() -> Result<Vec<PresetEntry>> {
         else {
             continue;
         };
-        let description = match fs::read_to_string(&path)
-            .map_err(|e| io_error(&path, e))
+        let description = match read_preset_text(&path)
             .and_then(|t| parse_scenario(&t, &path.display().to_string()))
         {
             Ok(s) => s.description,
@@ -205,12 +202,14 @@ pub fn load_preset(name_or_path: &str) -> Result<Scenario> {
     }
     if let Some(dir) = user_preset_dir() {
         let path = dir.join(format!("{name_or_path}.toml"));
-        if !name_or_path.contains(['/', '\\']) && path.is_file() {
+        if !name_or_path.contains(['/', '\\']) && fs::symlink_metadata(&path).is_ok() {
             return load_file(&path);
         }
     }
     let path = Path::new(name_or_path);
-    if path.is_file() {
+    // Anything at the path (a directory, a FIFO) is read, or refused as not
+    // a regular file; only a missing one falls through to the names.
+    if fs::symlink_metadata(path).is_ok() {
         return load_file(path);
     }
     let names: Vec<String> = list_presets()
@@ -231,11 +230,17 @@ pub fn load_preset(name_or_path: &str) -> Result<Scenario> {
     })
 }
 
-fn load_file(path: &Path) -> Result<Scenario> {
-    let text = fs::read_to_string(path).map_err(|e| Error::Preset {
+/// A preset file's text: a regular file of at most
+/// [`MAX_TOML_BYTES`](crate::files::MAX_TOML_BYTES) of UTF-8.
+fn read_preset_text(path: &Path) -> Result<String> {
+    crate::files::read_text(path, crate::files::MAX_TOML_BYTES).map_err(|e| Error::Preset {
         name: path.display().to_string(),
         reason: format!("cannot be read as UTF-8 TOML text ({e})"),
-    })?;
+    })
+}
+
+fn load_file(path: &Path) -> Result<Scenario> {
+    let text = read_preset_text(path)?;
     parse_scenario(&text, &path.display().to_string())
 }
 
