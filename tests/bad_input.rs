@@ -953,3 +953,123 @@ fn extreme_values_never_give_non_finite_output() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+// --- parts that were cut or edited, outputs that are not numbers ---------
+
+/// `railvib ARGS` must succeed; its stdout.
+fn ok(args: &[&str]) -> String {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let out = railvib(&args, Duration::from_secs(60));
+    assert_eq!(out.code, Some(0), "{args:?}: {}", out.stderr);
+    out.stdout
+}
+
+/// The two parts of a small Π9 sweep in `format`, as files in `dir`.
+fn two_parts(dir: &Path, format: &str) -> [String; 2] {
+    [1, 2].map(|k| {
+        let shard = format!("{k}/2");
+        let text = ok(&[&SWEEP_PI9[..], &["--format", format, "--shard", &shard]].concat());
+        write(dir, &format!("part{k}.{format}"), &text)
+    })
+}
+
+/// Replace the `column`-th cell (0-based) of the 1-based `line` of `text`.
+fn edit_cell(text: &str, line: usize, column: usize, with: &str) -> String {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 != line {
+                return format!("{l}\n");
+            }
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells[column] = with;
+            format!("{}\n", cells.join(","))
+        })
+        .collect()
+}
+
+/// Every part carries a checksum of its body; merge refuses a part cut
+/// short, a cell that is not a finite number, an extra or a missing cell, a
+/// negative peak, a value edited (the checksum), naming the part and the line.
+#[test]
+fn merge_refuses_a_part_cut_short_or_edited() {
+    let dir = tempfile::tempdir().unwrap();
+    let [p1, p2] = two_parts(dir.path(), "csv");
+    let csv = std::fs::read_to_string(&p2).unwrap();
+    assert!(
+        csv.lines().next().unwrap().contains(" body_sha256="),
+        "{csv}"
+    );
+    let tampered = |name: &str, text: &str| write(dir.path(), name, text);
+    let strip_checksum = |t: &str| {
+        let (first, rest) = t.split_once('\n').unwrap();
+        let first = first.split(" body_sha256=").next().unwrap();
+        format!("{first}\n{rest}")
+    };
+    let cases = [
+        ("cut.csv", csv[..csv.len() - 200].to_string(), "line 3"),
+        ("hello.csv", edit_cell(&csv, 3, 1, "hello"), "line 3"),
+        ("nan.csv", edit_cell(&csv, 3, 1, "NaN"), "line 3"),
+        (
+            "extra.csv",
+            csv.replacen('\n', ",1\n", 3).replacen(",1\n", "\n", 2),
+            "line 3",
+        ),
+        (
+            "short.csv",
+            edit_cell(&csv, 3, 16, "")
+                .trim_end_matches(",\n")
+                .to_string()
+                + "\n",
+            "line 3",
+        ),
+        ("edited.csv", edit_cell(&csv, 3, 1, "0.5"), "body_sha256"),
+        // Without its checksum, the numbers still hold a peak ≥ 0.
+        (
+            "negative.csv",
+            strip_checksum(&edit_cell(&csv, 3, 1, "-1")),
+            "line 3",
+        ),
+    ];
+    let mut all = Vec::new();
+    for (name, text, where_) in cases {
+        let part = tampered(name, &text);
+        all.push(case(&["merge", &p1, &part], &[&part, where_]));
+    }
+    // JSON: a peak of −1.0 (a line), a peak edited (the checksum).
+    let [j1, j2] = two_parts(dir.path(), "json");
+    let json = std::fs::read_to_string(&j2).unwrap();
+    let peak_line = json
+        .lines()
+        .position(|l| l.contains("\"beam_displacement_peak\":"))
+        .unwrap();
+    let with_peak = |v: &str| -> String {
+        json.lines()
+            .enumerate()
+            .map(|(i, l)| {
+                if i == peak_line {
+                    format!("        \"beam_displacement_peak\": {v},\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect()
+    };
+    let negative = tampered("negative.json", &with_peak("-1.0"));
+    let line = format!("line {}", peak_line + 1);
+    all.push(case(&["merge", &j1, &negative], &[&negative, &line, "≥ 0"]));
+    let edited = tampered("edited.json", &with_peak("0.5"));
+    all.push(case(&["merge", &j1, &edited], &[&edited, "points_sha256"]));
+    check_all(&all);
+    // A well-formed part without a checksum (an older build's) still merges,
+    // with a warning naming it.
+    let old = tampered("old.csv", &strip_checksum(&csv));
+    let args: Vec<String> = ["merge", &p1, &old].iter().map(|s| s.to_string()).collect();
+    let out = railvib(&args, Duration::from_secs(20));
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("warning") && out.stderr.contains(&old),
+        "{}",
+        out.stderr
+    );
+}

@@ -53,11 +53,13 @@ fn parts_in(dir: &Path, args: &[&str], n: usize, (stem, ext): (&str, &str)) -> V
         .collect()
 }
 
-/// Solver wall times removed: the one field that may differ.
+/// Solver wall times removed: the one field that may differ (and the
+/// checksum of the points, which covers them).
 fn without_times(v: &mut Value) {
     match v {
         Value::Object(m) => {
             m.remove("elapsed_ms");
+            m.remove("points_sha256");
             m.values_mut().for_each(without_times);
         }
         Value::Array(a) => a.iter_mut().for_each(without_times),
@@ -95,7 +97,7 @@ fn three_processes_merge_into_the_unsharded_sweep_in_json_and_csv() {
     // And line for line, but for the times.
     let strip = |t: &str| -> Vec<String> {
         t.lines()
-            .filter(|l| !l.contains("elapsed_ms"))
+            .filter(|l| !l.contains("elapsed_ms") && !l.contains("points_sha256"))
             .map(str::to_string)
             .collect()
     };

@@ -10,9 +10,13 @@ use serde::Serialize;
 use serde::de::DeserializeOwned;
 
 use super::args::MergeArgs;
-use super::sweep::{SweepDefinition, SweepDocument, write_heatmap, write_json};
+use super::parts::{check_checksum, check_csv_rows, check_json_points};
+use super::sweep::{
+    CSV_CHECKSUM, SweepDefinition, SweepDocument, points_checksum, write_heatmap, write_json,
+};
 use crate::error::{Error, Result};
 use crate::files::{MAX_DATA_BYTES, bytes, read_text};
+use crate::model::hash::sha256_hex;
 use crate::model::limits::MAX_MERGE_BYTES;
 use crate::report::parse_comment;
 use crate::study::merge::SHARDS;
@@ -121,12 +125,12 @@ fn merge_json(texts: &[(String, String)], args: &MergeArgs) -> Result<String> {
                 };
                 write_heatmap(path, &grid, &map, args.map)?;
             }
-            Ok(write_json(&whole))
+            Ok(write_json(whole))
         }
-        (_, "modes") => Ok(write_json(&merge_typed::<ModePoint>(texts, |p| {
+        (_, "modes") => Ok(write_json(merge_typed::<ModePoint>(texts, |p| {
             (p.value, 0.0)
         })?)),
-        _ => Ok(write_json(&merge_typed::<PeakPoint>(texts, |p| {
+        _ => Ok(write_json(merge_typed::<PeakPoint>(texts, |p| {
             (p.value, 0.0)
         })?)),
     }
@@ -141,6 +145,13 @@ fn merge_typed<P: Serialize + DeserializeOwned>(
     for (source, text) in texts {
         let doc: SweepDocument<P> = serde_json::from_str(text)
             .map_err(|e| not_a_part(source, &format!("not a sweep's JSON ({e})")))?;
+        check_json_points(source, text, &doc.points)?;
+        check_checksum(
+            source,
+            "points_sha256",
+            doc.points_sha256.as_deref(),
+            &points_checksum(&doc.points),
+        )?;
         let total = doc
             .sweep
             .total()
@@ -193,22 +204,30 @@ fn check_values(def: &SweepDefinition, got: impl Iterator<Item = (f64, f64)>) ->
 struct CsvPart {
     comment: String,
     header: String,
+    def: SweepDefinition,
+    axes: usize,
     part: ShardPart<Vec<String>>,
 }
 
 fn parse_csv_part(source: &str, text: &str) -> Result<CsvPart> {
-    let mut lines = text.lines();
-    let pairs = parse_comment(lines.next().unwrap_or(""))
+    let (first, body) = text.split_once('\n').unwrap_or((text, ""));
+    let pairs = parse_comment(first)
         .ok_or_else(|| not_a_part(source, "CSV without its `# railvib_version=…` line"))?;
     let mut shard = Shard::WHOLE;
     let mut identity = Vec::new();
+    let mut checksum = None;
     for (k, v) in &pairs {
         if k == "shard" {
             shard = Shard::parse(v).map_err(|_| not_a_part(source, &format!("shard={v}")))?;
+        } else if k == CSV_CHECKSUM {
+            checksum = Some(v.as_str());
         } else {
             identity.push((k.clone(), v.clone()));
         }
     }
+    check_csv_rows(source, body)?;
+    check_checksum(source, CSV_CHECKSUM, checksum, &sha256_hex(body.as_bytes()))?;
+    let mut lines = body.lines();
     let axes = if identity.iter().any(|(k, _)| k == "param2") {
         2
     } else {
@@ -231,8 +250,10 @@ fn parse_csv_part(source: &str, text: &str) -> Result<CsvPart> {
     }
     let comment: Vec<String> = identity.iter().map(|(k, v)| format!("{k}={v}")).collect();
     Ok(CsvPart {
-        comment: format!("# {}\n", comment.join(" ")),
+        comment: format!("# {}", comment.join(" ")),
         header,
+        def,
+        axes,
         part: ShardPart {
             source: source.to_string(),
             identity,
@@ -272,13 +293,29 @@ fn merge_csv(texts: &[(String, String)]) -> Result<String> {
         None => parsed[0].header.clone(),
     };
     let comment = parsed[0].comment.clone();
+    let (def, axes) = (parsed[0].def.clone(), parsed[0].axes);
     let points = merge_shards(parsed.into_iter().map(|c| c.part).collect())?;
-    let mut text = comment + &header + "\n";
+    // The merged points' leading values (the CSV writes them exactly, `{:e}`).
+    let values = points.iter().map(|rows| {
+        let mut cells = rows[0].split(',').map(|c| c.parse().unwrap_or(f64::NAN));
+        let v = cells.next().unwrap_or(f64::NAN);
+        (
+            v,
+            if axes == 2 {
+                cells.next().unwrap_or(f64::NAN)
+            } else {
+                0.0
+            },
+        )
+    });
+    check_values(&def, values)?;
+    let mut body = header + "\n";
     for line in points.iter().flatten() {
-        text.push_str(line);
-        text.push('\n');
+        body.push_str(line);
+        body.push('\n');
     }
-    Ok(text)
+    let checksum = sha256_hex(body.as_bytes());
+    Ok(format!("{comment} {CSV_CHECKSUM}={checksum}\n{body}"))
 }
 
 /// The sweep's definition from a CSV comment's pairs.

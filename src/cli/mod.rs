@@ -8,6 +8,7 @@ mod hints;
 mod merge;
 mod modes;
 mod output;
+mod parts;
 mod presets;
 mod progress;
 mod receptance;

@@ -17,6 +17,7 @@ use super::progress::ProgressBar;
 use super::run::options;
 use super::scenario::resolve;
 use crate::error::{Error, Result};
+use crate::model::hash::sha256_hex;
 use crate::report::{self, Provenance};
 use crate::study::grid::{GridSpec, PeakGrid, grid_peaks};
 use crate::study::heatmap::{MapField, heatmap_svg};
@@ -103,15 +104,32 @@ pub struct SweepDocument<P> {
     pub param2: Option<String>,
     /// The points, in the sweep's order.
     pub points: Vec<P>,
+    /// [`points_checksum`] of the points, set by [`write_json`]: `merge`
+    /// refuses a part whose points do not match it. Absent in the parts of
+    /// builds before it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points_sha256: Option<String>,
 }
 
-/// The one way a sweep's JSON is written.
-pub fn write_json<P: Serialize>(doc: &SweepDocument<P>) -> String {
-    serde_json::to_string_pretty(doc).expect("JSON") + "\n"
+/// The key of a CSV sweep's checksum in its comment line: the SHA-256 of
+/// everything after that line (the header and the rows).
+pub const CSV_CHECKSUM: &str = "body_sha256";
+
+/// The SHA-256 (hex) of `points` as compact JSON, the fields in their
+/// declared order: what a JSON sweep's `points_sha256` holds.
+pub fn points_checksum<P: Serialize>(points: &[P]) -> String {
+    sha256_hex(serde_json::to_string(points).expect("JSON").as_bytes())
+}
+
+/// The one way a sweep's JSON is written, with the checksum of its points.
+pub fn write_json<P: Serialize>(mut doc: SweepDocument<P>) -> String {
+    doc.points_sha256 = Some(points_checksum(&doc.points));
+    serde_json::to_string_pretty(&doc).expect("JSON") + "\n"
 }
 
 /// The one way a sweep's CSV is written: the comment line (build, scenario,
-/// definition, and the shard of a part), then the header and the rows.
+/// definition, the shard of a part and the body's checksum), then the
+/// header and the rows.
 pub fn write_csv(
     provenance: &Provenance,
     def: &SweepDefinition,
@@ -122,6 +140,7 @@ pub fn write_csv(
     if let Some(s) = shard {
         extra.push(("shard", s.to_string()));
     }
+    extra.push((CSV_CHECKSUM, sha256_hex(table.as_bytes())));
     provenance.csv_comment(&extra) + table
 }
 
@@ -175,7 +194,7 @@ impl Output {
     /// of its `table`.
     fn write<P: Serialize>(&self, param2: Option<String>, points: Vec<P>, table: &str) -> String {
         match self.format {
-            DataFormat::Json => write_json(&SweepDocument {
+            DataFormat::Json => write_json(SweepDocument {
                 railvib_version: self.provenance.railvib_version.clone(),
                 scenario_hash: self.provenance.scenario_hash.clone(),
                 sweep: self.def.clone(),
@@ -183,6 +202,7 @@ impl Output {
                 param: self.param.clone(),
                 param2,
                 points,
+                points_sha256: None,
             }),
             DataFormat::Csv => write_csv(&self.provenance, &self.def, self.shard, table),
         }
