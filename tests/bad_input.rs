@@ -1073,3 +1073,137 @@ fn merge_refuses_a_part_cut_short_or_edited() {
         out.stderr
     );
 }
+
+/// No NaN, null or infinity in what is printed: an input is refused by
+/// name (exit 2), or every number is finite.
+fn finite_or_refused(args: &[&str], refusal: &[&str]) -> Result<String, String> {
+    let argv: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let out = railvib(&argv, Duration::from_secs(30));
+    // The one legitimate null (no pad), and the paths of the files named.
+    let mut text = out.stdout.replace("\"pad\": null", "");
+    for a in args {
+        text = text.replace(a, "");
+    }
+    let non_finite = text
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .any(|w| ["null", "nan", "inf", "infinity"].contains(&w.to_lowercase().as_str()));
+    match out.code {
+        Some(0) if !non_finite => Ok(out.stdout),
+        Some(2) if out.stdout.is_empty() && refusal.iter().all(|n| out.stderr.contains(n)) => {
+            Ok(String::new())
+        }
+        code => Err(format!(
+            "{args:?}: exit {code:?}, non-finite output {non_finite}, stderr {}",
+            out.stderr
+        )),
+    }
+}
+
+/// A fit's worst errors are those of the fitted law against the data (its
+/// own `points`), never 0 by construction; a pad that overflows the moduli,
+/// a material band or a receptance beyond double precision is refused.
+#[test]
+fn fits_materials_and_receptances_are_finite_or_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = "frequency_hz,storage_modulus,loss_factor\n";
+    let ordinary = write(
+        dir.path(),
+        "ordinary.csv",
+        &format!("{data}1,2e7,0.1\n10,3e7,0.2\n100,5e7,0.3\n"),
+    );
+    let wide = write(
+        dir.path(),
+        "wide.csv",
+        &format!("{data}1e-300,2e7,0.1\n1,3e7,0.1\n1e300,5e7,0.1\n"),
+    );
+    let mut failures = Vec::new();
+    let cases: [(&[&str], &[&str]); 4] = [
+        (
+            &[
+                "foundation",
+                "fit",
+                &ordinary,
+                "--branches",
+                "2",
+                "--pad",
+                "1e300,1e300,1e-300,1e-300",
+            ],
+            &["--pad", "finite"],
+        ),
+        (
+            &[
+                "foundation",
+                "material",
+                "eva",
+                "--from",
+                "1e300",
+                "--to",
+                "1e308",
+            ],
+            &["--from"],
+        ),
+        (
+            &["receptance", "--to", "1e308", "--points", "3"],
+            &["--to", "1e308"],
+        ),
+        (
+            &[
+                "receptance",
+                "--to",
+                "1e308",
+                "--points",
+                "3",
+                "--format",
+                "csv",
+            ],
+            &["--to", "1e308"],
+        ),
+    ];
+    for (args, refusal) in cases {
+        if let Err(e) = finite_or_refused(args, refusal) {
+            failures.push(e);
+        }
+    }
+    for refine in [false, true] {
+        let mut args = vec![
+            "foundation",
+            "fit",
+            &wide,
+            "--branches",
+            "2",
+            "--format",
+            "json",
+        ];
+        if refine {
+            args.push("--refine");
+        }
+        let text = match finite_or_refused(&args, &[&wide]) {
+            Ok(t) if t.is_empty() => continue,
+            Ok(t) => t,
+            Err(e) => {
+                failures.push(e);
+                continue;
+            }
+        };
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let (mut k_worst, mut eta_worst) = (0.0f64, 0.0f64);
+        for p in v["points"].as_array().unwrap() {
+            let f = |k: &str| p[k].as_f64().unwrap();
+            k_worst = k_worst.max(
+                (f("fitted_storage_modulus") - f("storage_modulus")).abs() / f("storage_modulus"),
+            );
+            eta_worst = eta_worst
+                .max((f("fitted_loss_factor") - f("loss_factor")).abs() / f("loss_factor"));
+        }
+        let reported = &v["worst_relative_error"];
+        for (name, want) in [("storage_modulus", k_worst), ("loss_factor", eta_worst)] {
+            let got = reported[name].as_f64().unwrap();
+            if (got - want).abs() > 1e-9 * want.max(1e-300) {
+                failures.push(format!(
+                    "refine {refine}: {name} reported {got}, the law gives {want}"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -11,7 +11,7 @@ use super::args::{FitArgs, FitFormat, FoundationAction, FoundationArgs, Material
 use crate::error::{Error, Result};
 use crate::files::MAX_DATA_BYTES;
 use crate::model::fit::{Fit, GRID_REACH, fit_law, refine};
-use crate::model::limits::MAX_MATERIAL_POINTS;
+use crate::model::limits::{MAX_FREQUENCY_HZ, MAX_MATERIAL_POINTS};
 use crate::model::measured::{DATA_HEADER, DataPoint, PadGeometry, parse_data};
 use crate::model::pad::{PadMaterial, materials};
 use crate::report;
@@ -58,13 +58,17 @@ fn fit(args: &FitArgs) -> Result<String> {
     })?;
     let raw = parse_data(&text, &name)?;
     let pad = args.pad.as_deref().map(pad_geometry).transpose()?;
-    let data = pad.map_or_else(|| raw.clone(), |p| p.apply(&raw));
+    let data = match pad {
+        Some(p) => p.apply_checked(&raw, "--pad")?,
+        None => raw,
+    };
     let fit = fit_law(&data, args.branches, "--branches")?;
     let fit = if args.refine {
         refine(&fit, &data)
     } else {
         fit
     };
+    check_fit(&fit, &data, &name)?;
     Ok(match args.format {
         FitFormat::Toml => toml_section(&fit, &data, &name, args),
         FitFormat::Json => {
@@ -102,6 +106,35 @@ fn fit(args: &FitArgs) -> Result<String> {
             serde_json::to_string_pretty(&doc).expect("JSON") + "\n"
         }
     })
+}
+
+/// Refuse a fit that is not finite: its law, its values at the data and
+/// its worst errors (computed from the law at every point).
+fn check_fit(fit: &Fit, data: &[DataPoint], name: &str) -> Result<()> {
+    let (f_min, f_max) = (data[0].frequency_hz, data[data.len() - 1].frequency_hz);
+    let (k_min, k_max) = data.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+        (lo.min(p.storage_modulus), hi.max(p.storage_modulus))
+    });
+    let why = format!(
+        "the data of {name} span {f_min:e} … {f_max:e} Hz and moduli {k_min:e} … {k_max:e}: \
+         too wide for a fit in double precision; fit a narrower band or rescale"
+    );
+    report::require_finite("fitted foundation", &fit.foundation, &why)?;
+    let f = &fit.foundation;
+    for p in data {
+        let w = 2.0 * PI * p.frequency_hz;
+        let fitted = (f.storage_modulus(w), f.loss_factor(w));
+        report::require_finite(
+            &format!("fitted K′, η at {:e} Hz", p.frequency_hz),
+            &fitted,
+            &why,
+        )?;
+    }
+    report::require_finite(
+        "worst relative error (K′, η)",
+        &(fit.worst_storage_error, fit.worst_loss_factor_error),
+        &why,
+    )
 }
 
 fn toml_section(fit: &Fit, data: &[DataPoint], name: &str, args: &FitArgs) -> String {
@@ -145,19 +178,36 @@ fn toml_section(fit: &Fit, data: &[DataPoint], name: &str, args: &FitArgs) -> St
     out
 }
 
+/// A number as one would type it: plain in the ordinary range, else in
+/// exponent form (1e300, not three hundred digits).
+fn as_typed(v: f64) -> String {
+    if v == 0.0 || (1e-4..1e7).contains(&v.abs()) {
+        v.to_string()
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn material(args: &MaterialArgs) -> Result<String> {
     let names: Vec<&str> = materials().iter().map(|m| m.name.as_str()).collect();
     let names = names.join(", ");
     let m: &PadMaterial = PadMaterial::named(&args.material)
         .ok_or_else(|| Error::invalid("material", &args.material, format!("one of {names}")))?;
-    if !(args.from.is_finite() && args.from > 0.0) {
-        return Err(Error::invalid("--from", args.from, "a frequency > 0 Hz"));
+    if !(args.from.is_finite() && args.from > 0.0 && args.from < MAX_FREQUENCY_HZ) {
+        return Err(Error::invalid(
+            "--from",
+            args.from,
+            format!("a frequency > 0 Hz and below {MAX_FREQUENCY_HZ:e} Hz"),
+        ));
     }
-    if !(args.to.is_finite() && args.to > args.from) {
+    if !(args.to.is_finite() && args.to > args.from && args.to <= MAX_FREQUENCY_HZ) {
         return Err(Error::invalid(
             "--to",
             args.to,
-            format!("a frequency > --from ({} Hz)", args.from),
+            format!(
+                "a frequency > --from ({:?} Hz), at most {MAX_FREQUENCY_HZ:e} Hz",
+                args.from
+            ),
         ));
     }
     if !(2..=MAX_MATERIAL_POINTS).contains(&args.points) {
@@ -170,9 +220,23 @@ fn material(args: &MaterialArgs) -> Result<String> {
     let mut out = format!(
         "# {}: E′ (Pa) and tan δ = E″/E′ of E* = 9K*G*/(3K* + G*), G* and K* the Toolbox's Prony series\n\
          # made by: railvib foundation material {} --from {} --to {} --points {}\n{DATA_HEADER}\n",
-        m.source, m.name, args.from, args.to, args.points
+        m.source,
+        m.name,
+        as_typed(args.from),
+        as_typed(args.to),
+        args.points
     );
-    for p in m.sample(args.from, args.to, args.points) {
+    let rows = m.sample(args.from, args.to, args.points);
+    let tuples: Vec<_> = rows
+        .iter()
+        .map(|p| (p.frequency_hz, p.storage_modulus, p.loss_factor))
+        .collect();
+    report::require_finite(
+        &format!("{} material", m.name),
+        &tuples,
+        "the material's Prony series overflows in this band",
+    )?;
+    for p in rows {
         let _ = writeln!(
             out,
             "{:?},{:?},{:?}",

@@ -14,6 +14,11 @@ pub fn modes(args: &ModesArgs) -> Result<String> {
     let modes = args.modes.map(|m| m.to_string());
     let s = resolve(&args.scenario, modes.as_deref(), None)?;
     let rows = mode_table(&s, &ModalBasis::of(&s));
+    report::require_finite(
+        "modes",
+        &rows,
+        "the scenario's values are beyond what the modes compute in double precision",
+    )?;
     Ok(match args.format {
         TableFormat::Json => {
             let doc = Stamped {

@@ -9,7 +9,7 @@ use super::scenario::resolve;
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ReceptancePoint, receptance as compute};
 use crate::model::FoundationLaw;
-use crate::model::limits::MAX_RECEPTANCE_POINTS;
+use crate::model::limits::{MAX_FREQUENCY_HZ, MAX_RECEPTANCE_POINTS};
 use crate::report::{self, Provenance};
 use crate::study::{receptance_study, study_svg};
 
@@ -21,11 +21,11 @@ fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
     if args.log && a <= 0.0 {
         return Err(Error::invalid("--from", a, "a frequency > 0 Hz with --log"));
     }
-    if !(b.is_finite() && b >= a) {
+    if !(b.is_finite() && b >= a && b <= MAX_FREQUENCY_HZ) {
         return Err(Error::invalid(
             "--to",
             b,
-            format!("a frequency ≥ --from ({a} Hz)"),
+            format!("a frequency ≥ --from ({a} Hz), at most {MAX_FREQUENCY_HZ:e} Hz"),
         ));
     }
     if !(1..=MAX_RECEPTANCE_POINTS).contains(&n) || (n == 1 && b > a) {
@@ -73,6 +73,13 @@ pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
     }
     let basis = ModalBasis::of(&s);
     let points = compute(&s, &basis, at, load_at, &freqs);
+    for p in &points {
+        report::require_finite(
+            &format!("receptance at {:e} Hz", p.frequency_hz),
+            p,
+            "the scenario's values are beyond what the modal sum computes in double precision",
+        )?;
+    }
     if let Some(path) = &args.svg {
         let caption = format!(
             "{}: u({} m)/F({} m), {} modes, {} foundation",

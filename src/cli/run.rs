@@ -33,6 +33,11 @@ pub fn run(args: &RunArgs) -> Result<String> {
     }
     let opts = options(&args.solve, args.history.is_some());
     let result = run_scenario(&s, args.solve.method.into(), &opts, Control::default())?;
+    report::require_finite(
+        "run",
+        &result.report,
+        "the scenario's values are beyond what the run computes in double precision",
+    )?;
     let provenance = Provenance::of(&s);
     if let Some(path) = &args.history {
         write_history(path, &s, &result, &provenance)?;

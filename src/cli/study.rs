@@ -106,6 +106,11 @@ pub fn run_study(args: &StudyArgs) -> Result<String> {
 
 /// Write the SVG if asked, and format the study for stdout.
 fn finish(s: &Study, args: &StudyArgs) -> Result<String> {
+    crate::report::require_finite(
+        "study",
+        s,
+        "a point of the study is beyond what the model computes in double precision",
+    )?;
     if let Some(path) = &args.svg {
         write_svg("--svg", path, s)?;
     }

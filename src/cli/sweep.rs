@@ -270,6 +270,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     if let Some(y) = y {
         let grid = GridSpec { x: spec, y };
         let result = grid_peaks(&s, &grid, part, how)?;
+        finite_points(&result.param, &result.points, |p| p.value)?;
         if let Some(path) = &args.svg {
             write_heatmap(path, &grid, &result, args.map)?;
         }
@@ -279,15 +280,34 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     Ok(match args.quantity {
         Quantity::Modes => {
             let result = sweep_modes_shard(&s, &spec, part)?;
+            finite_points(&result.param, &result.points, |p| p.value)?;
             let table = modes_csv(&result.param, &result.points);
             out.write(None, result.points, &table)
         }
         Quantity::Peaks => {
             let result = sweep_peaks_shard(&s, &spec, part, how)?;
+            finite_points(&result.param, &result.points, |p| p.value)?;
             let table = peaks_csv(&result.param, &result.points);
             out.write(None, result.points, &table)
         }
     })
+}
+
+/// Refuse points with a number that is not finite (JSON would print it as
+/// null), naming the point and the field.
+fn finite_points<P: Serialize>(
+    param: &str,
+    points: &[P],
+    value_of: impl Fn(&P) -> f64,
+) -> Result<()> {
+    for p in points {
+        report::require_finite(
+            &format!("the point {param} = {:e}:", value_of(p)),
+            p,
+            "the point's values are beyond what the model computes in double precision",
+        )?;
+    }
+    Ok(())
 }
 
 /// Draw the heat map of a whole map into `path`.

@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::foundation::{Foundation, MaxwellBranch};
+use super::foundation::{Foundation, MaxwellBranch, maxwell_loss, maxwell_storage};
 use super::limits::MAX_BRANCHES;
 use super::measured::DataPoint;
 use super::nnls::nnls;
@@ -45,7 +45,16 @@ pub fn relaxation_grid(f_min: f64, f_max: f64, n: usize) -> Vec<f64> {
         0 => Vec::new(),
         1 => vec![1.0 / (w0 * w1).sqrt()],
         _ => (0..n)
-            .map(|k| 1.0 / (w1 * (w0 / w1).powf(k as f64 / (n - 1) as f64)))
+            .map(|k| {
+                let t = k as f64 / (n - 1) as f64;
+                let ratio = w0 / w1;
+                if ratio > 0.0 && ratio.is_finite() {
+                    1.0 / (w1 * ratio.powf(t))
+                } else {
+                    // Data over more than ~600 decades: log-spaced in logs.
+                    (-(w1.ln() + t * (w0.ln() - w1.ln()))).exp()
+                }
+            })
             .collect(),
     }
 }
@@ -105,8 +114,8 @@ fn system(data: &[DataPoint], taus: &[f64]) -> (DMatrix<f64>, DVector<f64>, f64)
         b[2 * j + 1] = bl;
         for (k, &tau) in taus.iter().enumerate() {
             let x = w * tau;
-            a[(2 * j, k + 1)] = s * x * x / (1.0 + x * x);
-            a[(2 * j + 1, k + 1)] = sl * x / (1.0 + x * x);
+            a[(2 * j, k + 1)] = maxwell_storage(s, x);
+            a[(2 * j + 1, k + 1)] = maxwell_loss(sl, x);
         }
     }
     // Unknowns in units of the data's typical modulus keep A's columns O(1).
@@ -220,18 +229,25 @@ pub fn refine(fit: &Fit, data: &[DataPoint]) -> Fit {
     }
 }
 
-/// The worst relative errors of a law on K′ and on η (points with η > 0).
+/// The worst relative errors of a law on K′ and on η (points with η > 0),
+/// computed from the law at every data point: a NaN anywhere (a law that
+/// is not finite there) makes the worst error NaN, never 0.
 pub fn errors(law: &Foundation, data: &[DataPoint]) -> (f64, f64) {
+    let worse = |a: f64, b: f64| {
+        if a.is_nan() || b.is_nan() {
+            f64::NAN
+        } else {
+            a.max(b)
+        }
+    };
     let mut worst = (0.0f64, 0.0f64);
     for p in data {
         let w = 2.0 * PI * p.frequency_hz;
         let k = law.storage_modulus(w);
-        worst.0 = worst
-            .0
-            .max((k - p.storage_modulus).abs() / p.storage_modulus);
+        worst.0 = worse(worst.0, (k - p.storage_modulus).abs() / p.storage_modulus);
         if p.loss_factor > 0.0 {
             let eta = law.loss_modulus(w) / k;
-            worst.1 = worst.1.max((eta - p.loss_factor).abs() / p.loss_factor);
+            worst.1 = worse(worst.1, (eta - p.loss_factor).abs() / p.loss_factor);
         }
     }
     worst

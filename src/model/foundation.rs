@@ -162,10 +162,7 @@ impl Foundation {
             + self
                 .maxwell
                 .iter()
-                .map(|b| {
-                    let x = b.relaxation_time * omega;
-                    b.stiffness * x * x / (1.0 + x * x)
-                })
+                .map(|b| maxwell_storage(b.stiffness, b.relaxation_time * omega))
                 .sum::<f64>()
     }
 
@@ -175,10 +172,7 @@ impl Foundation {
             + self
                 .maxwell
                 .iter()
-                .map(|b| {
-                    let x = b.relaxation_time * omega;
-                    b.stiffness * x / (1.0 + x * x)
-                })
+                .map(|b| maxwell_loss(b.stiffness, b.relaxation_time * omega))
                 .sum::<f64>()
     }
 
@@ -193,9 +187,49 @@ impl Foundation {
     }
 }
 
+/// A Maxwell branch's storage modulus k x²/(1 + x²) at x = ωτ ≥ 0, finite
+/// for every finite k and every x (k when x² overflows).
+pub fn maxwell_storage(k: f64, x: f64) -> f64 {
+    let v = k * x * x / (1.0 + x * x);
+    if v.is_finite() || x.is_nan() {
+        return v;
+    }
+    let x2 = x * x;
+    if x2.is_finite() {
+        k * (x2 / (1.0 + x2))
+    } else {
+        k
+    }
+}
+
+/// A Maxwell branch's loss modulus k x/(1 + x²) at x = ωτ ≥ 0, finite for
+/// every finite k and every x (k/x when x² overflows).
+pub fn maxwell_loss(k: f64, x: f64) -> f64 {
+    let v = k * x / (1.0 + x * x);
+    if v.is_finite() || x.is_nan() {
+        return v;
+    }
+    k / (x + 1.0 / x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn maxwell_terms_stay_finite_at_any_frequency() {
+        assert_eq!(maxwell_storage(2.0, 1.0), 1.0);
+        assert_eq!(maxwell_loss(2.0, 1.0), 1.0);
+        for x in [1e154, 1e200, f64::MAX, f64::INFINITY] {
+            assert_eq!(maxwell_storage(1e9, x), 1e9, "{x}");
+            let loss = maxwell_loss(1e9, x);
+            assert!(
+                loss.is_finite() && loss >= 0.0 && loss < 1e-140,
+                "{x}: {loss}"
+            );
+        }
+        assert_eq!(maxwell_storage(1e9, 0.0), 0.0);
+    }
 
     fn sls() -> Foundation {
         Foundation {

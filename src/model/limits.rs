@@ -35,3 +35,6 @@ pub const MAX_PROFILE_ROWS: usize = 1_000_000;
 pub const MAX_FIT_ROWS: usize = 10_000;
 /// Most bytes of all the parts one merge reads together (256 MiB).
 pub const MAX_MERGE_BYTES: u64 = 256 << 20;
+/// Highest frequency `receptance` and `foundation material` tabulate, Hz
+/// (1 GHz: far above any mode a beam on a foundation describes).
+pub const MAX_FREQUENCY_HZ: f64 = 1e9;

@@ -162,12 +162,40 @@ impl PadGeometry {
                 ));
             }
         }
-        Ok(PadGeometry {
+        let pad = PadGeometry {
             length,
             width,
             thickness,
             sleeper_spacing: spacing,
-        })
+        };
+        let factor = pad.factor();
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(Error::invalid(
+                format!("{field} factor"),
+                factor,
+                "lengths whose LENGTH·WIDTH/(THICKNESS·SPACING) is a finite number > 0",
+            ));
+        }
+        Ok(pad)
+    }
+
+    /// The material data as foundation data, each converted modulus
+    /// checked: finite and > 0 (`field` names the pad in the refusal).
+    pub fn apply_checked(&self, data: &[DataPoint], field: &str) -> Result<Vec<DataPoint>> {
+        let out = self.apply(data);
+        for (p, raw) in out.iter().zip(data) {
+            if !(p.storage_modulus.is_finite() && p.storage_modulus > 0.0) {
+                return Err(Error::invalid(
+                    format!("{field} factor"),
+                    self.factor(),
+                    format!(
+                        "a factor that keeps the moduli finite and > 0 (E′ = {:e} Pa at {:e} Hz becomes {:e})",
+                        raw.storage_modulus, raw.frequency_hz, p.storage_modulus
+                    ),
+                ));
+            }
+        }
+        Ok(out)
     }
 
     /// K/E = length · width / (thickness · spacing), 1 (N/m² of foundation per Pa).

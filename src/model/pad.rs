@@ -11,6 +11,7 @@ use std::sync::LazyLock;
 use nalgebra::Complex;
 use serde::Deserialize;
 
+use super::foundation::{maxwell_loss, maxwell_storage};
 use super::measured::DataPoint;
 
 /// A pad material: G*(ω) = μ0 + Σ μ_i jωτ_i/(1 + jωτ_i) and
@@ -65,9 +66,10 @@ impl PadMaterial {
 
     fn prony(&self, equilibrium: f64, moduli: &[f64; 4], omega: f64) -> Complex<f64> {
         let mut sum = Complex::new(equilibrium, 0.0);
-        for (m, &tau) in moduli.iter().zip(&self.relaxation_times) {
-            let jwt = Complex::new(0.0, omega * tau);
-            sum += m * jwt / (1.0 + jwt);
+        // m jx/(1 + jx) = m (x² + jx)/(1 + x²), x = ωτ, without overflow at large x.
+        for (&m, &tau) in moduli.iter().zip(&self.relaxation_times) {
+            let x = omega * tau;
+            sum += Complex::new(maxwell_storage(m, x), maxwell_loss(m, x));
         }
         sum
     }
@@ -90,7 +92,16 @@ impl PadMaterial {
                 } else {
                     0.0
                 };
-                let f = f_from * (f_to / f_from).powf(t);
+                let ratio = f_to / f_from;
+                let f = if ratio.is_finite() {
+                    f_from * ratio.powf(t)
+                } else if j == 0 {
+                    f_from
+                } else if j + 1 == points {
+                    f_to
+                } else {
+                    (f_from.ln() + t * (f_to.ln() - f_from.ln())).exp()
+                };
                 let (re, im) = self.young_modulus(2.0 * PI * f);
                 DataPoint {
                     frequency_hz: f,
