@@ -14,6 +14,9 @@ pub enum Limit {
     ReferenceWork,
     /// Modes the dense reference scheme takes.
     ReferenceModes,
+    /// Work of one fast-scheme run: its steps weighted by what a step
+    /// costs (contacts, springs, modes), in steps of the paper's case.
+    Work,
     /// Time steps of a whole sweep.
     SweepSteps,
     /// Points × modes of a modes sweep.

@@ -1207,3 +1207,73 @@ fn fits_materials_and_receptances_are_finite_or_refused() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The embedded `car` preset with its car repeated `n` times, 20 m apart.
+fn cars(n: usize) -> String {
+    let text = EMBEDDED
+        .iter()
+        .find(|(name, _)| *name == "car")
+        .expect("the car preset is embedded")
+        .1;
+    let (head, rest) = text.split_once("[[vehicles]]").unwrap();
+    let (car, tail) = rest.split_once("[transit]").unwrap();
+    let mut out = head.to_string();
+    for k in 0..n {
+        out.push_str(&format!("[[vehicles]]\noffset = {}.0{car}", 20 * k));
+    }
+    out + "[transit]" + tail
+}
+
+/// The step budget counts what a step costs: eight cars (32 contacts, each
+/// step ≈ 130 of one oscillator's) are refused at once, naming the work and
+/// the flag; one car's steps count ≈ 3.6 each, so a budget between its
+/// steps and its work refuses it, and one above its work runs it.
+#[test]
+fn the_step_budget_counts_what_a_step_costs() {
+    let dir = tempfile::tempdir().unwrap();
+    let eight = write(dir.path(), "eight-cars.toml", &cars(8));
+    check_all(&[case(
+        &["run", "--preset", &eight, "--method", "exact"],
+        &["fast-scheme work", "32 contacts", "2000000", "--max-steps"],
+    )]);
+    let started = Instant::now();
+    let _ = railvib(
+        &["run".into(), "--preset".into(), eight],
+        Duration::from_secs(20),
+    );
+    assert!(
+        started.elapsed() < Duration::from_millis(500),
+        "{:?}",
+        started.elapsed()
+    );
+    let one = write(dir.path(), "one-car.toml", &cars(1));
+    let steps = {
+        let out = ok(&["show", "--preset", &one, "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert!(v["derived"]["step_cost"].as_f64().unwrap() > 2.0, "{out}");
+        v["derived"]["steps"].as_u64().unwrap()
+    };
+    let between = (2 * steps).to_string();
+    check_all(&[case(
+        &[
+            "run",
+            "--preset",
+            &one,
+            "--method",
+            "exact",
+            "--max-steps",
+            &between,
+        ],
+        &["fast-scheme work", &between],
+    )]);
+    let above = (5 * steps).to_string();
+    ok(&[
+        "run",
+        "--preset",
+        &one,
+        "--method",
+        "exact",
+        "--max-steps",
+        &above,
+    ]);
+}

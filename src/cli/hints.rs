@@ -30,6 +30,9 @@ fn budget_hint(limit: Limit) -> &'static str {
     match limit {
         Limit::Steps => "raise it with --max-steps, or shorten the window, or use fewer modes",
         Limit::ReferenceWork => "use --scheme fast, fewer modes, or raise --max-steps",
+        Limit::Work => {
+            "raise it with --max-steps, or use fewer vehicles (contacts) or modes, or shorten the window"
+        }
         Limit::ReferenceModes => "use --scheme fast",
         Limit::SweepSteps => "use fewer points or modes, or raise --max-total-steps",
         Limit::ModeSweepCells => "use fewer --points or --modes",

@@ -4,7 +4,7 @@ use serde_json::json;
 
 use super::args::{ShowArgs, ShowFormat};
 use super::scenario::resolve;
-use crate::dynamics::{DEFAULT_MAX_STEPS, RunOptions, plan_grid};
+use crate::dynamics::{DEFAULT_MAX_STEPS, RunOptions, StepSize, plan_grid};
 use crate::error::Result;
 use crate::model::preset::to_toml;
 use crate::model::{PiGroups, Scales};
@@ -25,6 +25,8 @@ pub fn show(args: &ShowArgs) -> Result<String> {
                 ..RunOptions::default()
             };
             let grid = plan_grid(&s, &plan).ok();
+            // What a fast step costs, in steps of the paper's case (the budget's unit).
+            let weight = StepSize::of(&s).weight();
             let scales = Scales::of(&s);
             value["pi"] = serde_json::to_value(PiGroups::of(&s)).expect("numbers");
             value["scales"] = json!({
@@ -40,7 +42,10 @@ pub fn show(args: &ShowArgs) -> Result<String> {
                 "oscillator_damping": s.oscillator.map(|o| o.damping()),
                 "time_step": grid.as_ref().map(|g| g.max_step()),
                 "steps": grid.as_ref().map(|g| g.steps()),
-                "within_default_step_budget": grid.as_ref().is_some_and(|g| g.steps() <= DEFAULT_MAX_STEPS),
+                "step_cost": weight,
+                "within_default_step_budget": grid.as_ref().is_some_and(|g| {
+                    g.steps() <= DEFAULT_MAX_STEPS && g.steps() as f64 * weight <= DEFAULT_MAX_STEPS as f64
+                }),
             });
             serde_json::to_string_pretty(&value).expect("JSON") + "\n"
         }

@@ -31,7 +31,9 @@ mod vehicle_peaks;
 pub use crate::model::limits::{DEFAULT_MAX_STEPS, MAX_REFERENCE_MODES};
 pub use accuracy::{accuracy_step, resolved_frequency};
 pub use amplification::static_peak;
-pub use budget::{check_scheme_size, check_work, plan_grid, plan_grid_with, work_steps};
+pub use budget::{
+    StepSize, check_fast_work, check_scheme_size, check_work, plan_grid, plan_grid_with, work_steps,
+};
 pub use convergence::{Convergence, MethodConvergence, PeakErrors};
 pub use grid::{Segment, TimeGrid, rule_step};
 pub use model::{

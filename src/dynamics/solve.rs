@@ -8,7 +8,7 @@
 use std::sync::atomic::AtomicBool;
 
 use super::amplification::static_peak;
-use super::budget::{check_scheme_size, check_work, plan_grid_with};
+use super::budget::{check_fast_work, check_scheme_size, check_work, plan_grid_with};
 use super::convergence::{
     Convergence, MethodConvergence, PeakErrors, fewer_modes, time_step_error, truncation_error,
 };
@@ -85,6 +85,7 @@ fn controlled(
         if error <= scenario.analysis.rtol
             || halvings == MAX_HALVINGS
             || finer.steps() > options.max_steps
+            || check_fast_work(scenario, finer.steps(), options.max_steps).is_err()
         {
             let estimate = MethodConvergence {
                 time_step_error: Some(error),

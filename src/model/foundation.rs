@@ -223,10 +223,7 @@ mod tests {
         for x in [1e154, 1e200, f64::MAX, f64::INFINITY] {
             assert_eq!(maxwell_storage(1e9, x), 1e9, "{x}");
             let loss = maxwell_loss(1e9, x);
-            assert!(
-                loss.is_finite() && loss >= 0.0 && loss < 1e-140,
-                "{x}: {loss}"
-            );
+            assert!((0.0..1e-140).contains(&loss), "{x}: {loss}");
         }
         assert_eq!(maxwell_storage(1e9, 0.0), 0.0);
     }

@@ -30,6 +30,11 @@ fn budget_hint(limit: Limit) -> String {
             field(&fields::MAX_STEP)
         ),
         Limit::ModeSweepCells => format!("use fewer {}", field(&fields::MODES)),
+        Limit::Work => format!(
+            "use fewer vehicles or {}, or shorten {} (Parameters tab, or e from any tab)",
+            field(&fields::MODES),
+            field(&fields::TAIL)
+        ),
         // The TUI always runs the fast scheme; these cannot arise here.
         Limit::ReferenceWork | Limit::ReferenceModes => format!(
             "use fewer {} (the TUI runs the fast scheme)",
@@ -70,6 +75,7 @@ mod tests {
         [
             Limit::Steps,
             Limit::ReferenceWork,
+            Limit::Work,
             Limit::ReferenceModes,
             Limit::SweepSteps,
             Limit::ModeSweepCells,
