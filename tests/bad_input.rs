@@ -1277,3 +1277,297 @@ fn the_step_budget_counts_what_a_step_costs() {
         &above,
     ]);
 }
+
+/// The default preset's text with the table `[name]` (and its keys)
+/// replaced by `name = array` before the first table.
+fn as_positional(name: &str, array: &str) -> String {
+    let text = preset_text();
+    let mut out = Vec::new();
+    let mut skipping = false;
+    for line in text.lines() {
+        if line.trim() == format!("[{name}]") {
+            skipping = true;
+            continue;
+        }
+        if skipping && line.starts_with('[') {
+            skipping = false;
+        }
+        if !skipping {
+            out.push(line.to_string());
+        }
+    }
+    let first = out.iter().position(|l| l.starts_with('[')).unwrap();
+    out.insert(first, format!("{name} = {array}"));
+    out.join("\n") + "\n"
+}
+
+/// Schema strictness: a table written as a positional array is refused
+/// naming its key and line (serde would read it field by field and drop
+/// the rest); the speed limit holds while accelerating; a whole-number key
+/// is swept over whole numbers only.
+#[test]
+fn tables_speeds_and_whole_numbers_are_held_to_the_schema() {
+    let dir = tempfile::tempdir().unwrap();
+    let transit = write(
+        dir.path(),
+        "transit.toml",
+        &as_positional("transit", "[1, 2, 3]"),
+    );
+    let beam = write(
+        dir.path(),
+        "beam.toml",
+        &as_positional(
+            "beam",
+            r#"[7850.0, 2.0e11, 76.9e-4, 3060e-8, 21.78, 0.0, "simply-supported", "junk"]"#,
+        ),
+    );
+    let maxwell = preset_text().replace(
+        "[[foundation.maxwell]]\nstiffness",
+        "[[foundation.maxwell]]\nstiffness",
+    );
+    let first = line_of(&maxwell, "[[foundation.maxwell]]");
+    let maxwell: String = maxwell
+        .lines()
+        .enumerate()
+        .filter(|(i, l)| {
+            // Drop the branch's table and its two keys; put an array in [foundation].
+            !(*i + 1 >= first && *i + 1 <= first + 2 && !l.trim().is_empty())
+                || l.trim_start().starts_with('#')
+        })
+        .map(|(_, l)| l)
+        .collect::<Vec<_>>()
+        .join("\n")
+        .replacen(
+            "[foundation]\n",
+            "[foundation]\nmaxwell = [[1817485.45, 0.005]]\n",
+            1,
+        );
+    let maxwell = write(dir.path(), "maxwell.toml", &maxwell);
+    let modes = ["sweep", "--param", "analysis.modes", "--quiet", "--from"];
+    check_all(&[
+        case(
+            &["show", "--preset", &transit],
+            &["`transit`", "line", "[transit]"],
+        ),
+        case(&["run", "--preset", &beam], &["`beam`", "[beam]"]),
+        case(
+            &["show", "--preset", &maxwell],
+            &["foundation.maxwell[0]", "[[foundation.maxwell]]"],
+        ),
+        case(
+            &[
+                "run",
+                "--set",
+                "transit.speed=9999",
+                "--set",
+                "transit.acceleration=1e9",
+            ],
+            &["transit.acceleration = 1e9", "1e4 m/s"],
+        ),
+        case(
+            &[&modes[..], &["1.5", "--to", "3.5", "--points", "3"]].concat(),
+            &["--from = 1.5", "whole"],
+        ),
+        case(
+            &[&modes[..], &["1", "--to", "4", "--points", "3"]].concat(),
+            &["--points = 3", "2.5", "whole"],
+        ),
+        case(
+            &[
+                &modes[..],
+                &[
+                    "1",
+                    "--to",
+                    "4",
+                    "--points",
+                    "3",
+                    "--param2",
+                    "pi9",
+                    "--from2",
+                    "1e-3",
+                    "--to2",
+                    "1e-2",
+                    "--points2",
+                    "2",
+                ],
+            ]
+            .concat(),
+            &["--points = 3", "whole"],
+        ),
+    ]);
+    // Whole points are swept as ever.
+    ok(&[
+        &modes[..],
+        &["1", "--to", "3", "--points", "3", "--quantity", "modes"],
+    ]
+    .concat());
+}
+
+/// Exit codes and messages: a fault is blamed on its field; an index
+/// beyond a list says so; `--modes` of receptance suggests only what it
+/// takes; `bench --repeat 0` is refused.
+#[test]
+fn faults_are_blamed_on_their_own_field() {
+    let mut cases = Vec::new();
+    for preset in ["car", "bogie"] {
+        cases.push(case(
+            &[
+                "run",
+                "--preset",
+                preset,
+                "--set",
+                "vehicles[0].contact_stiffness=1e30",
+            ],
+            &["vehicles[0].contact_stiffness = 1e30"],
+        ));
+        cases.push(case(
+            &[
+                "run",
+                "--preset",
+                preset,
+                "--set",
+                "vehicles[0].wheel_mass=1e-30",
+            ],
+            &["vehicles[0].wheel_mass = 1e-30"],
+        ));
+    }
+    cases.push(case(
+        &["run", "--set", "foundation.maxwell[5].stiffness=1"],
+        &["foundation.maxwell[5].stiffness", "no item 5", "0 to 0"],
+    ));
+    cases.push(case(
+        &["receptance", "--modes", "0"],
+        &["--modes = 0", "1 to 200"],
+    ));
+    cases.push(case(
+        &["bench", "--repeat", "0"],
+        &["--repeat = 0", "from 1"],
+    ));
+    check_all(&cases);
+    let maxwell = railvib(
+        &[
+            "run".into(),
+            "--set".into(),
+            "foundation.maxwell[5].stiffness=1".into(),
+        ],
+        Duration::from_secs(20),
+    );
+    assert!(!maxwell.stderr.contains("= 5:"), "{}", maxwell.stderr);
+    for args in [["receptance", "--modes", "0"], ["modes", "--modes", "0"]] {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let out = railvib(&args, Duration::from_secs(20));
+        assert!(!out.stderr.contains("auto"), "{args:?}: {}", out.stderr);
+    }
+}
+
+/// `railvib ARGS` run in `cwd`; (exit code, stdout, stderr).
+fn railvib_at(cwd: &Path, args: &[&str]) -> (Option<i32>, String, String) {
+    let config = tempfile::tempdir().unwrap();
+    let out = Command::cargo_bin("railvib")
+        .unwrap()
+        .env("RAILVIB_CONFIG_DIR", config.path())
+        .current_dir(cwd)
+        .args(args)
+        .timeout(Duration::from_secs(60))
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A peak of a run's JSON.
+fn peak(json: &str, method: &str, name: &str) -> f64 {
+    let v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v[method][name].as_f64().unwrap()
+}
+
+/// The track, honestly: a profile's `file` is found beside the preset that
+/// names it; a profile is taken relative to its level at x = 0 (a constant
+/// one is a smooth rail, no step at entry), and a contact that still starts
+/// on a step is warned about by name; a vehicle that stops before the span
+/// is said to.
+#[test]
+fn profiles_and_stops_are_what_they_say() {
+    let dir = tempfile::tempdir().unwrap();
+    let sub = dir.path().join("track");
+    std::fs::create_dir(&sub).unwrap();
+    write(&sub, "constant.csv", "x_m,r_m\n-50,0.001\n100,0.001\n");
+    write(
+        &sub,
+        "bump.csv",
+        "x_m,r_m\n-50,0\n-5,0\n-2.5,0.001\n0,0\n100,0\n",
+    );
+    let with_profile = |file: &str| {
+        preset_text().replace(
+            "[analysis]",
+            &format!("[track.irregularity]\nkind = \"profile\"\nfile = \"{file}\"\n\n[analysis]"),
+        )
+    };
+    let preset = write(&sub, "constant.toml", &with_profile("constant.csv"));
+    // Run from another folder: the file is the preset's neighbour.
+    let (code, profiled, stderr) = railvib_at(dir.path(), &["run", "--preset", &preset]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let smooth = ok(&["run"]);
+    for name in ["beam_displacement_peak", "oscillator_acceleration_peak"] {
+        assert_eq!(
+            peak(&profiled, "exact", name),
+            peak(&smooth, "exact", name),
+            "{name}: a constant profile is a smooth rail"
+        );
+    }
+    // A car whose rear axle starts on the bump meets it at t = 0: warned.
+    let car = EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "car")
+        .unwrap()
+        .1
+        .replace(
+            "[analysis]",
+            &format!(
+                "[track.irregularity]\nkind = \"profile\"\nfile = \"{}\"\n\n[analysis]",
+                sub.join("bump.csv").display()
+            ),
+        );
+    let car = write(&sub, "car.toml", &car);
+    let out = ok(&["run", "--preset", &car, "--method", "exact"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let warnings = v["warnings"].to_string();
+    assert!(
+        warnings.contains("contact 2 from the front") && warnings.contains("step"),
+        "{warnings}"
+    );
+    // A force braking to a stop 4 m before the span.
+    let force = preset_text()
+        .replace(
+            "[oscillator]",
+            "[[vehicles]]\nkind = \"force\"\nmass = 500.0\noffset = 5.0\n\n[unused]",
+        )
+        .replacen("speed = ", "acceleration = -237.0\nspeed = ", 1);
+    let force: String = {
+        // Drop the [unused] (former [oscillator]) table.
+        let mut out = Vec::new();
+        let mut skip = false;
+        for l in force.lines() {
+            if l.trim() == "[unused]" {
+                skip = true;
+                continue;
+            }
+            if skip && l.starts_with('[') {
+                skip = false;
+            }
+            if !skip {
+                out.push(l);
+            }
+        }
+        out.join("\n") + "\n"
+    };
+    let force = write(dir.path(), "brake.toml", &force);
+    let out = ok(&["run", "--preset", &force]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("before the span"), "{notes}");
+    assert!(!notes.contains("still on the span"), "{notes}");
+}

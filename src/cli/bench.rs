@@ -58,6 +58,9 @@ fn solver_ms(
     Ok((median(samples), steps))
 }
 
+/// Most repetitions of each measurement.
+const MAX_REPEAT: usize = 1000;
+
 /// The machine, from /proc/cpuinfo where there is one.
 pub fn machine() -> String {
     let cpu = crate::files::read_text(std::path::Path::new("/proc/cpuinfo"), 1 << 20)
@@ -267,6 +270,15 @@ fn step_control(base: &Scenario, r: usize) -> Result<Vec<Ratio>> {
 /// Measure and tabulate.
 pub fn bench(args: &BenchArgs) -> Result<String> {
     let r = args.repeat;
+    if !(1..=MAX_REPEAT).contains(&r) {
+        return Err(crate::error::Error::invalid(
+            "--repeat",
+            r,
+            format!(
+                "a whole number from 1 to {MAX_REPEAT} (each measurement's median is of that many runs)"
+            ),
+        ));
+    }
     let base = load_preset(DEFAULT_PRESET)?;
     let mut rows = Rows::new();
     schemes(&base, r, &mut rows)?;

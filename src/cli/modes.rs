@@ -3,7 +3,7 @@
 use serde_json::json;
 
 use super::args::{ModesArgs, TableFormat};
-use super::scenario::resolve;
+use super::scenario::resolve_count;
 use super::table;
 use crate::error::Result;
 use crate::modal::{ModalBasis, ModeRow, mode_table};
@@ -11,8 +11,7 @@ use crate::report::{self, Provenance, Stamped};
 
 /// The table as JSON, CSV or aligned text.
 pub fn modes(args: &ModesArgs) -> Result<String> {
-    let modes = args.modes.map(|m| m.to_string());
-    let s = resolve(&args.scenario, modes.as_deref(), None)?;
+    let s = resolve_count(&args.scenario, args.modes)?;
     let rows = mode_table(&s, &ModalBasis::of(&s));
     report::require_finite(
         "modes",

@@ -5,7 +5,7 @@ use serde_json::json;
 
 use super::args::{DataFormat, ReceptanceArgs};
 use super::output;
-use super::scenario::resolve;
+use super::scenario::resolve_count;
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ReceptancePoint, receptance as compute};
 use crate::model::FoundationLaw;
@@ -53,8 +53,7 @@ fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
 
 /// Compute and format.
 pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
-    let modes = args.modes.map(|m| m.to_string());
-    let s = resolve(&args.scenario, modes.as_deref(), None)?;
+    let s = resolve_count(&args.scenario, args.modes)?;
     let l = s.beam.length;
     let place = |flag: &str, v: Option<f64>, default: f64| match v {
         None => Ok(default),

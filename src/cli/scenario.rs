@@ -11,6 +11,21 @@ use crate::model::{Key, MAX_MODES, Scenario};
 /// Load the preset, apply every `--set` in order, override the modes (a
 /// number, or "auto" where allowed) and the tolerance, validate.
 pub fn resolve(args: &ScenarioArgs, modes: Option<&str>, rtol: Option<f64>) -> Result<Scenario> {
+    resolve_with(args, modes, rtol, true)
+}
+
+/// [`resolve`] for the commands whose `--modes` is a count (no "auto").
+pub fn resolve_count(args: &ScenarioArgs, modes: Option<usize>) -> Result<Scenario> {
+    let modes = modes.map(|m| m.to_string());
+    resolve_with(args, modes.as_deref(), None, false)
+}
+
+fn resolve_with(
+    args: &ScenarioArgs,
+    modes: Option<&str>,
+    rtol: Option<f64>,
+    auto: bool,
+) -> Result<Scenario> {
     let mut s = load_preset(&args.preset)?;
     apply_all(&mut s, &args.set)?;
     if let Some(m) = modes {
@@ -18,14 +33,17 @@ pub fn resolve(args: &ScenarioArgs, modes: Option<&str>, rtol: Option<f64>) -> R
             Error::invalid(
                 "--modes",
                 m,
-                format!("a whole number from 1 to {MAX_MODES}, or auto"),
+                format!(
+                    "a whole number from 1 to {MAX_MODES}{}",
+                    if auto { ", or auto" } else { "" }
+                ),
             )
         };
         let key = Key::Field(FieldKey::of(&fields::MODES));
         match m.parse::<usize>() {
             Ok(n) if (1..=MAX_MODES).contains(&n) => key.set_number(&mut s, n as f64)?,
             Ok(_) => return Err(refuse()),
-            Err(_) if m == "auto" => key.set_text(&mut s, m)?,
+            Err(_) if auto && m == "auto" => key.set_text(&mut s, m)?,
             Err(_) => return Err(refuse()),
         }
     }

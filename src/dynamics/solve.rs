@@ -18,6 +18,7 @@ use super::run::{Control, RunOptions, RunResult, Scheme, simulate};
 use super::summary::{ByMethod, Methods, RunReport, RunSummary, ScenarioRun, VehicleReport};
 use crate::error::Result;
 use crate::modal::{ModalBasis, StaticTail, check_scenario};
+use crate::model::irregularity::Surface;
 use crate::model::limits::{MAX_MODES, MAX_REFERENCE_MODES};
 use crate::model::{PiGroups, Scales, Scenario, fields};
 
@@ -242,6 +243,28 @@ fn per_vehicle(scenario: &Scenario, out: &mut ScenarioRun) {
             }
         }
     }
+    // Every vehicle starts in equilibrium on the level it stands on at
+    // x = 0; a contact that starts elsewhere on an irregularity meets a step.
+    let stretch = (-scenario.last_contact_offset(), scenario.beam.length);
+    if let Ok(surface) = Surface::of(&scenario.track, stretch) {
+        let g = scenario.analysis.gravity;
+        for (k, p) in placed.iter().enumerate() {
+            let contacts = p.spec.model().dynamics(g).contacts;
+            let step = contacts.iter().enumerate().find_map(|(j, c)| {
+                let x = -(p.offset + c.offset);
+                let r = surface.at(x).0;
+                (r.abs() > 1e-9).then_some((j, x, r))
+            });
+            if let Some((j, x, r)) = step {
+                report.warnings.push(format!(
+                    "{} ({}), contact {} from the front: it starts at x = {x:.4} m where the irregularity is r = {r:.4e} m, but every vehicle starts in equilibrium on the rail level at x = 0: it meets a step of {r:.4e} m at t = 0",
+                    fields::vehicle_name(scenario, k),
+                    p.spec.kind_name(),
+                    j + 1
+                ));
+            }
+        }
+    }
     report.notes.clear();
     if let Some(stop) = scenario
         .transit
@@ -249,10 +272,35 @@ fn per_vehicle(scenario: &Scenario, out: &mut ScenarioRun) {
         .filter(|_| scenario.stops_on_span())
     {
         let x = scenario.transit.motion(stop).0;
-        report.notes.push(format!(
-            "the vehicles stop at t = {stop:.4} s after {x:.4} m with a contact still on the span, and stay there; the run ends {} s (the tail) after the stop",
-            scenario.analysis.tail
-        ));
+        let g = scenario.analysis.gravity;
+        let l = scenario.beam.length;
+        // Where each vehicle's front and last contacts stand at the stop.
+        let mut on_span = false;
+        for (k, p) in placed.iter().enumerate() {
+            let front = x - p.offset;
+            let last = front - p.spec.model().dynamics(g).length();
+            if front < 0.0 {
+                report.notes.push(format!(
+                    "{} ({}) stops with its front contact at x = {front:.4} m, {:.4} m before the span: it never reaches the rail and loads nothing",
+                    fields::vehicle_name(scenario, k),
+                    p.spec.kind_name(),
+                    -front
+                ));
+            } else if last <= l {
+                on_span = true;
+            }
+        }
+        if on_span {
+            report.notes.push(format!(
+                "the vehicles stop at t = {stop:.4} s after {x:.4} m with a contact still on the span, and stay there; the run ends {} s (the tail) after the stop",
+                scenario.analysis.tail
+            ));
+        } else {
+            report.notes.push(format!(
+                "the vehicles stop at t = {stop:.4} s after {x:.4} m with no contact on the span; the run ends {} s (the tail) after the stop",
+                scenario.analysis.tail
+            ));
+        }
     }
 }
 

@@ -8,7 +8,47 @@ use super::shape::ModeShape;
 use crate::error::{Error, Result};
 use crate::model::fields;
 use crate::model::validate::OUT_OF_RANGE;
+use crate::model::vehicle::{VehicleSpec, Wheels};
 use crate::model::{FoundationLaw, Scenario};
+
+/// The wheels of a vehicle, when its kind has them.
+fn wheels_of(spec: &mut VehicleSpec) -> Option<&mut Wheels> {
+    match spec {
+        VehicleSpec::Oscillator(o) => Some(&mut o.wheels),
+        VehicleSpec::Bogie(b) => Some(&mut b.wheels),
+        VehicleSpec::Car(c) => Some(&mut c.bogie.wheels),
+        VehicleSpec::Force(_) => None,
+    }
+}
+
+/// Which wheel parameter a vehicle's failed check comes from, when it is
+/// the wheels' (the vehicle passes without them): `contact_stiffness` when
+/// the vehicle passes with its contact spring put at a wheel mode ten times
+/// above its body's highest, else `wheel_mass`.
+fn wheel_blame(spec: &VehicleSpec, gravity: f64) -> Option<&'static str> {
+    let mut bare = *spec;
+    let wheels = *wheels_of(&mut bare)?;
+    if !wheels.present() {
+        return None;
+    }
+    *wheels_of(&mut bare)? = Wheels::default();
+    if bare.model().check(gravity).is_some() {
+        return None;
+    }
+    let top = bare
+        .model()
+        .dynamics(gravity)
+        .rigid_ground_frequencies()?
+        .into_iter()
+        .fold(0.0f64, f64::max);
+    let mut tamed = *spec;
+    wheels_of(&mut tamed)?.contact_stiffness = wheels.mass * (10.0 * top).powi(2);
+    Some(if tamed.model().check(gravity).is_none() {
+        "contact_stiffness"
+    } else {
+        "wheel_mass"
+    })
+}
 
 /// [`Scenario::validate`], then the derived values that need the modes and
 /// the vehicle models: refused by name when they overflow or vanish.
@@ -27,6 +67,7 @@ pub fn check_scenario(s: &Scenario) -> Result<()> {
     }
     for (k, p) in s.vehicles().iter().enumerate() {
         if let Some((name, what)) = p.spec.model().check(s.analysis.gravity) {
+            let name = wheel_blame(&p.spec, s.analysis.gravity).unwrap_or(name);
             let key = fields::vehicle_field(s, k, name);
             return Err(Error::invalid(
                 key.key(),

@@ -8,9 +8,11 @@
 //! - `sine`: r = A sin(2π x/λ).
 //! - `profile`: a CSV of `x_m,r_m` rows (x increasing), interpolated by the
 //!   natural cubic spline (r and r′ continuous), held at its end values
-//!   outside its range.
+//!   outside its range, and taken relative to its level at x = 0 (the
+//!   vehicles stand on that level at t = 0: no step at entry).
 //! - `psd`: a profile drawn from a published spectrum (`psd.rs`), sampled
-//!   every λ_min/20 over the stretch the vehicles ride and splined.
+//!   every λ_min/20 over the stretch the vehicles ride and splined, relative
+//!   to its level at x = 0 like a profile.
 
 use serde::{Deserialize, Serialize};
 
@@ -160,7 +162,7 @@ impl Surface {
                         "a CSV of x_m,r_m rows, x increasing, at least 2 ({why})"
                     ))
                 })?;
-                Surface::spline(x, r)
+                Surface::level_at_entry(x, r)
             }
             IrregularityKind::Psd => {
                 let band = Band {
@@ -170,7 +172,7 @@ impl Surface {
                     max_wavelength: irr.max_wavelength,
                 };
                 let (x, r) = draw(&band, stretch);
-                Surface::spline(x, r)
+                Surface::level_at_entry(x, r)
             }
         })
     }
@@ -187,6 +189,18 @@ impl Surface {
                 .ok()
                 .and_then(|s| s.shortest_wavelength()),
         }
+    }
+
+    /// The spline through the points, taken relative to its level at x = 0
+    /// (where the first vehicle enters the span): the rail there is the
+    /// level the vehicles stand on at t = 0, so the run starts without a
+    /// step (a constant profile is a smooth rail).
+    pub fn level_at_entry(x: Vec<f64>, r: Vec<f64>) -> Surface {
+        let level = Surface::spline(x.clone(), r.clone()).at(0.0).0;
+        if level == 0.0 {
+            return Surface::spline(x, r);
+        }
+        Surface::spline(x, r.into_iter().map(|v| v - level).collect())
     }
 
     /// The natural cubic spline through the points (x increasing, n ≥ 2).

@@ -101,11 +101,15 @@ impl Key {
         }
         Err(Error::invalid(
             f.key(),
-            f.index,
+            format!("(no item {} in {})", f.index, list.path),
             if len == 0 {
                 format!("an existing item of {} (this scenario has none)", list.what)
             } else {
-                format!("an index from 0 to {} ({len} {})", len - 1, list.what)
+                format!(
+                    "an index from 0 to {} in the brackets: the scenario's {} number {len}",
+                    len - 1,
+                    list.what
+                )
             },
         ))
     }

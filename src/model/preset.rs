@@ -66,10 +66,89 @@ pub struct PresetEntry {
 /// Parse a scenario from TOML text and validate it. `source_name` names the
 /// text in messages (a path or a preset name).
 pub fn parse_scenario(text: &str, source_name: &str) -> Result<Scenario> {
-    let scenario: Scenario = toml::from_str(text)
+    parse_scenario_in(text, source_name, None)
+}
+
+/// [`parse_scenario`] of a preset file in `dir`: a relative profile `file`
+/// is the file beside the preset (`dir` joined), not one in the working
+/// directory.
+pub fn parse_scenario_in(text: &str, source_name: &str, dir: Option<&Path>) -> Result<Scenario> {
+    let mut scenario: Scenario = toml::from_str(text)
         .map_err(|e| Error::parse(source_name, &describe_toml_error(text, &e)))?;
+    let file = &mut scenario.track.irregularity.file;
+    if let Some(dir) = dir
+        && !file.is_empty()
+        && Path::new(file.as_str()).is_relative()
+    {
+        *file = dir.join(file.as_str()).display().to_string();
+    }
+    refuse_positional_tables(text, &scenario)
+        .map_err(|message| Error::parse(source_name, &message))?;
     scenario.validate()?;
     Ok(scenario)
+}
+
+/// serde reads a table from an array of its fields in order (`transit =
+/// [1, 2]` as speed 1, acceleration 2, extra elements dropped): refuse an
+/// array wherever the scenario has a table, naming the key and its line.
+fn refuse_positional_tables(text: &str, scenario: &Scenario) -> std::result::Result<(), String> {
+    use toml::de::{DeTable, DeValue};
+    let Ok(doc) = DeTable::parse(text) else {
+        return Ok(());
+    };
+    let Ok(toml::Value::Table(shape)) = toml::Value::try_from(scenario) else {
+        return Ok(());
+    };
+    let refuse = |path: &str, header: &str, span: std::ops::Range<usize>| {
+        let before = &text[..span.start.min(text.len())];
+        let line = before.matches('\n').count() + 1;
+        let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+        format!(
+            "line {line}, column {column}: `{path}` is an array where the preset has a table: \
+             write it as {header} (or {{ key = value, … }}) with its keys by name"
+        )
+    };
+    fn walk(
+        de: &DeTable<'_>,
+        shape: &toml::Table,
+        path: &str,
+        refuse: &dyn Fn(&str, &str, std::ops::Range<usize>) -> String,
+    ) -> std::result::Result<(), String> {
+        for (k, v) in de {
+            let name: &str = k.get_ref();
+            let Some(expected) = shape.get(name) else {
+                continue;
+            };
+            let p = if path.is_empty() {
+                name.to_string()
+            } else {
+                format!("{path}.{name}")
+            };
+            match (v.get_ref(), expected) {
+                (DeValue::Array(_), toml::Value::Table(_)) => {
+                    return Err(refuse(&p, &format!("[{p}]"), v.span()));
+                }
+                (DeValue::Table(t), toml::Value::Table(st)) => walk(t, st, &p, refuse)?,
+                (DeValue::Array(items), toml::Value::Array(want)) => {
+                    for (i, (item, w)) in items.iter().zip(want).enumerate() {
+                        let at = format!("{p}[{i}]");
+                        match (item.get_ref(), w) {
+                            (DeValue::Array(_), toml::Value::Table(_)) => {
+                                return Err(refuse(&at, &format!("a [[{p}]] item"), item.span()));
+                            }
+                            (DeValue::Table(t), toml::Value::Table(st)) => {
+                                walk(t, st, &at, refuse)?
+                            }
+                            _ => {}
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+    walk(doc.get_ref(), &shape, "", &refuse)
 }
 
 /// The TOML text of a scenario, in the preset schema, with units as comments.
@@ -176,7 +255,7 @@ fn list_user_presets() -> Result<Vec<PresetEntry>> {
             continue;
         };
         let description = match read_preset_text(&path)
-            .and_then(|t| parse_scenario(&t, &path.display().to_string()))
+            .and_then(|t| parse_scenario_in(&t, &path.display().to_string(), path.parent()))
         {
             Ok(s) => s.description,
             Err(e) => format!("(unusable: {e})"),
@@ -241,7 +320,7 @@ fn read_preset_text(path: &Path) -> Result<String> {
 
 fn load_file(path: &Path) -> Result<Scenario> {
     let text = read_preset_text(path)?;
-    parse_scenario(&text, &path.display().to_string())
+    parse_scenario_in(&text, &path.display().to_string(), path.parent())
 }
 
 /// Is `name` usable as a user preset's name (a plain file stem, not embedded)?

@@ -5,7 +5,7 @@
 
 use super::fields::{self, Access, Allowed, FieldKey, Value};
 use super::irregularity::{IrregularityKind, Surface};
-use super::limits::{MAX_CONTACTS, MAX_VEHICLES};
+use super::limits::{MAX_CONTACTS, MAX_SPEED, MAX_VEHICLES};
 use super::pi::{PiGroups, Scales};
 use super::scenario::Scenario;
 use crate::error::{Error, Result};
@@ -54,7 +54,27 @@ impl Scenario {
             check_field(self, key)?;
         }
         self.validate_vehicles()?;
+        self.validate_top_speed()?;
         self.validate_scales()
+    }
+
+    /// The speed limit holds over the whole transit: an accelerating train
+    /// must not pass [`MAX_SPEED`] before its last contact leaves the span.
+    fn validate_top_speed(&self) -> Result<()> {
+        let top = self.top_speed();
+        if top.is_finite() && top <= MAX_SPEED {
+            return Ok(());
+        }
+        Err(Error::invalid(
+            fields::ACCELERATION.path,
+            self.transit.acceleration,
+            format!(
+                "an acceleration that keeps the speed up to {MAX_SPEED:e} m/s until the last contact leaves the span \
+                 (from {} m/s it reaches {top:.4e} m/s over {:.4e} m)",
+                self.transit.speed,
+                self.beam.length + self.last_contact_offset()
+            ),
+        ))
     }
 
     /// At least one vehicle, at most [`MAX_VEHICLES`] in all and

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::shard::Shard;
-use super::sweep::{PointRuns, SweepSpec, part, run_points, sweep_key};
+use super::sweep::{PointRuns, SweepSpec, check_whole, part, run_points, sweep_key};
 use crate::dynamics::{ByMethod, Convergence, PeakErrors, RunSummary};
 use crate::error::{Error, Result};
 use crate::modal::check_scenario;
@@ -130,6 +130,8 @@ pub fn grid_peaks(
     let kx = sweep_key(base, &spec.x.param)?;
     let ky = sweep_key(base, &spec.y.param)
         .map_err(|e| e.renamed(|f| (f == part::PARAM).then(|| part::PARAM2.into())))?;
+    check_whole(&kx, &spec.x, [part::FROM, part::TO, part::POINTS])?;
+    check_whole(&ky, &spec.y, [part::FROM2, part::TO2, part::POINTS2])?;
     let pairs = shard.select(&spec.pairs()?);
     let scenarios = pairs
         .iter()

@@ -314,6 +314,34 @@ pub fn run_points(
         .collect()
 }
 
+/// A whole-number key (`analysis.modes`) is swept over whole numbers only:
+/// refuse a definition that gives any other value, naming the end that is
+/// not whole, or `points` when the spacing is not (`names`: the flags of
+/// from, to and points).
+pub fn check_whole(key: &Key, spec: &SweepSpec, names: [&str; 3]) -> Result<()> {
+    let Key::Field(f) = key else {
+        return Ok(());
+    };
+    if !f.field.is_count() {
+        return Ok(());
+    }
+    let values = spec.values()?;
+    let Some(bad) = values.iter().copied().find(|v| v.fract() != 0.0) else {
+        return Ok(());
+    };
+    let allowed = format!(
+        "a sweep of {} (a whole number) takes whole values only, here {bad} among them: whole --from and --to, and points that step by whole numbers (e.g. --from 1 --to 5 --points 5, linear)",
+        spec.param
+    );
+    Err(if spec.from.fract() != 0.0 {
+        Error::invalid(names[0], spec.from, allowed)
+    } else if spec.to.fract() != 0.0 {
+        Error::invalid(names[1], spec.to, allowed)
+    } else {
+        Error::invalid(names[2], spec.points, allowed)
+    })
+}
+
 /// Sweep `spec.param` and run each point.
 pub fn sweep_peaks(base: &Scenario, spec: &SweepSpec, how: PointRuns) -> Result<PeakSweep> {
     sweep_peaks_shard(base, spec, Shard::WHOLE, how)
@@ -330,6 +358,7 @@ pub fn sweep_peaks_shard(
     how: PointRuns,
 ) -> Result<PeakSweep> {
     let key = sweep_key(base, &spec.param)?;
+    check_whole(&key, spec, [part::FROM, part::TO, part::POINTS])?;
     let values = shard.select(&spec.values()?);
     let scenarios = scenarios_for(base, &values, &|s, v| key.set_number(s, v))?;
     Ok(PeakSweep {
@@ -346,6 +375,7 @@ pub fn sweep_modes(base: &Scenario, spec: &SweepSpec) -> Result<ModeSweep> {
 /// Tabulate the modes at the points of one part of the sweep.
 pub fn sweep_modes_shard(base: &Scenario, spec: &SweepSpec, shard: Shard) -> Result<ModeSweep> {
     let key = sweep_key(base, &spec.param)?;
+    check_whole(&key, spec, [part::FROM, part::TO, part::POINTS])?;
     let values = shard.select(&spec.values()?);
     let scenarios = scenarios_for(base, &values, &|s, v| key.set_number(s, v))?;
     let cells: usize = scenarios.iter().map(|s| s.analysis.modes).sum();
