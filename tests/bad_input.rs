@@ -1321,22 +1321,14 @@ fn tables_speeds_and_whole_numbers_are_held_to_the_schema() {
             r#"[7850.0, 2.0e11, 76.9e-4, 3060e-8, 21.78, 0.0, "simply-supported", "junk"]"#,
         ),
     );
-    let maxwell = preset_text().replace(
-        "[[foundation.maxwell]]\nstiffness",
-        "[[foundation.maxwell]]\nstiffness",
-    );
-    let first = line_of(&maxwell, "[[foundation.maxwell]]");
-    let maxwell: String = maxwell
+    // The branch's table and its two keys dropped; an array in [foundation].
+    let header = line_of(preset_text(), "[[foundation.maxwell]]");
+    let maxwell: String = preset_text()
         .lines()
         .enumerate()
-        .filter(|(i, l)| {
-            // Drop the branch's table and its two keys; put an array in [foundation].
-            !(*i + 1 >= first && *i + 1 <= first + 2 && !l.trim().is_empty())
-                || l.trim_start().starts_with('#')
-        })
-        .map(|(_, l)| l)
-        .collect::<Vec<_>>()
-        .join("\n")
+        .filter(|(i, _)| !(header - 1..header + 2).contains(i))
+        .map(|(_, l)| format!("{l}\n"))
+        .collect::<String>()
         .replacen(
             "[foundation]\n",
             "[foundation]\nmaxwell = [[1817485.45, 0.005]]\n",
