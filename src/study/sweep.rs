@@ -330,7 +330,7 @@ pub fn check_whole(key: &Key, spec: &SweepSpec, names: [&str; 3]) -> Result<()> 
         return Ok(());
     };
     let allowed = format!(
-        "a sweep of {} (a whole number) takes whole values only, here {bad} among them: whole --from and --to, and points that step by whole numbers (e.g. --from 1 --to 5 --points 5, linear)",
+        "a sweep of {} (a whole number) takes whole values only, here {bad} among them: whole ends, and points that step by whole numbers (e.g. from 1 to 5 in 5 points, linear)",
         spec.param
     );
     Err(if spec.from.fract() != 0.0 {
