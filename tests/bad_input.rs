@@ -953,3 +953,613 @@ fn extreme_values_never_give_non_finite_output() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+// --- parts that were cut or edited, outputs that are not numbers ---------
+
+/// `railvib ARGS` must succeed; its stdout.
+fn ok(args: &[&str]) -> String {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let out = railvib(&args, Duration::from_secs(60));
+    assert_eq!(out.code, Some(0), "{args:?}: {}", out.stderr);
+    out.stdout
+}
+
+/// The two parts of a small Π9 sweep in `format`, as files in `dir`.
+fn two_parts(dir: &Path, format: &str) -> [String; 2] {
+    [1, 2].map(|k| {
+        let shard = format!("{k}/2");
+        let text = ok(&[&SWEEP_PI9[..], &["--format", format, "--shard", &shard]].concat());
+        write(dir, &format!("part{k}.{format}"), &text)
+    })
+}
+
+/// Replace the `column`-th cell (0-based) of the 1-based `line` of `text`.
+fn edit_cell(text: &str, line: usize, column: usize, with: &str) -> String {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 != line {
+                return format!("{l}\n");
+            }
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells[column] = with;
+            format!("{}\n", cells.join(","))
+        })
+        .collect()
+}
+
+/// Every part carries a checksum of its body; merge refuses a part cut
+/// short, a cell that is not a finite number, an extra or a missing cell, a
+/// negative peak, a value edited (the checksum), naming the part and the line.
+#[test]
+fn merge_refuses_a_part_cut_short_or_edited() {
+    let dir = tempfile::tempdir().unwrap();
+    let [p1, p2] = two_parts(dir.path(), "csv");
+    let csv = std::fs::read_to_string(&p2).unwrap();
+    assert!(
+        csv.lines().next().unwrap().contains(" body_sha256="),
+        "{csv}"
+    );
+    let tampered = |name: &str, text: &str| write(dir.path(), name, text);
+    let strip_checksum = |t: &str| {
+        let (first, rest) = t.split_once('\n').unwrap();
+        let first = first.split(" body_sha256=").next().unwrap();
+        format!("{first}\n{rest}")
+    };
+    let cases = [
+        ("cut.csv", csv[..csv.len() - 200].to_string(), "line 3"),
+        ("hello.csv", edit_cell(&csv, 3, 1, "hello"), "line 3"),
+        ("nan.csv", edit_cell(&csv, 3, 1, "NaN"), "line 3"),
+        (
+            "extra.csv",
+            csv.replacen('\n', ",1\n", 3).replacen(",1\n", "\n", 2),
+            "line 3",
+        ),
+        (
+            "short.csv",
+            edit_cell(&csv, 3, 16, "")
+                .trim_end_matches(",\n")
+                .to_string()
+                + "\n",
+            "line 3",
+        ),
+        ("edited.csv", edit_cell(&csv, 3, 1, "0.5"), "body_sha256"),
+        // Without its checksum, the numbers still hold a peak ≥ 0.
+        (
+            "negative.csv",
+            strip_checksum(&edit_cell(&csv, 3, 1, "-1")),
+            "line 3",
+        ),
+    ];
+    let mut all = Vec::new();
+    for (name, text, where_) in cases {
+        let part = tampered(name, &text);
+        all.push(case(&["merge", &p1, &part], &[&part, where_]));
+    }
+    // JSON: a peak of −1.0 (a line), a peak edited (the checksum).
+    let [j1, j2] = two_parts(dir.path(), "json");
+    let json = std::fs::read_to_string(&j2).unwrap();
+    let peak_line = json
+        .lines()
+        .position(|l| l.contains("\"beam_displacement_peak\":"))
+        .unwrap();
+    let with_peak = |v: &str| -> String {
+        json.lines()
+            .enumerate()
+            .map(|(i, l)| {
+                if i == peak_line {
+                    format!("        \"beam_displacement_peak\": {v},\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect()
+    };
+    let negative = tampered("negative.json", &with_peak("-1.0"));
+    let line = format!("line {}", peak_line + 1);
+    all.push(case(&["merge", &j1, &negative], &[&negative, &line, "≥ 0"]));
+    let edited = tampered("edited.json", &with_peak("0.5"));
+    all.push(case(&["merge", &j1, &edited], &[&edited, "points_sha256"]));
+    check_all(&all);
+    // A well-formed part without a checksum (an older build's) still merges,
+    // with a warning naming it.
+    let old = tampered("old.csv", &strip_checksum(&csv));
+    let args: Vec<String> = ["merge", &p1, &old].iter().map(|s| s.to_string()).collect();
+    let out = railvib(&args, Duration::from_secs(20));
+    assert_eq!(out.code, Some(0), "{}", out.stderr);
+    assert!(
+        out.stderr.contains("warning") && out.stderr.contains(&old),
+        "{}",
+        out.stderr
+    );
+}
+
+/// No NaN, null or infinity in what is printed: an input is refused by
+/// name (exit 2), or every number is finite.
+fn finite_or_refused(args: &[&str], refusal: &[&str]) -> Result<String, String> {
+    let argv: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let out = railvib(&argv, Duration::from_secs(30));
+    // The one legitimate null (no pad), and the paths of the files named.
+    let mut text = out.stdout.replace("\"pad\": null", "");
+    for a in args {
+        text = text.replace(a, "");
+    }
+    let non_finite = text
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .any(|w| ["null", "nan", "inf", "infinity"].contains(&w.to_lowercase().as_str()));
+    match out.code {
+        Some(0) if !non_finite => Ok(out.stdout),
+        Some(2) if out.stdout.is_empty() && refusal.iter().all(|n| out.stderr.contains(n)) => {
+            Ok(String::new())
+        }
+        code => Err(format!(
+            "{args:?}: exit {code:?}, non-finite output {non_finite}, stderr {}",
+            out.stderr
+        )),
+    }
+}
+
+/// A fit's worst errors are those of the fitted law against the data (its
+/// own `points`), never 0 by construction; a pad that overflows the moduli,
+/// a material band or a receptance beyond double precision is refused.
+#[test]
+fn fits_materials_and_receptances_are_finite_or_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = "frequency_hz,storage_modulus,loss_factor\n";
+    let ordinary = write(
+        dir.path(),
+        "ordinary.csv",
+        &format!("{data}1,2e7,0.1\n10,3e7,0.2\n100,5e7,0.3\n"),
+    );
+    let wide = write(
+        dir.path(),
+        "wide.csv",
+        &format!("{data}1e-300,2e7,0.1\n1,3e7,0.1\n1e300,5e7,0.1\n"),
+    );
+    let mut failures = Vec::new();
+    let cases: [(&[&str], &[&str]); 4] = [
+        (
+            &[
+                "foundation",
+                "fit",
+                &ordinary,
+                "--branches",
+                "2",
+                "--pad",
+                "1e300,1e300,1e-300,1e-300",
+            ],
+            &["--pad", "finite"],
+        ),
+        (
+            &[
+                "foundation",
+                "material",
+                "eva",
+                "--from",
+                "1e300",
+                "--to",
+                "1e308",
+            ],
+            &["--from"],
+        ),
+        (
+            &["receptance", "--to", "1e308", "--points", "3"],
+            &["--to", "1e308"],
+        ),
+        (
+            &[
+                "receptance",
+                "--to",
+                "1e308",
+                "--points",
+                "3",
+                "--format",
+                "csv",
+            ],
+            &["--to", "1e308"],
+        ),
+    ];
+    for (args, refusal) in cases {
+        if let Err(e) = finite_or_refused(args, refusal) {
+            failures.push(e);
+        }
+    }
+    for refine in [false, true] {
+        let mut args = vec![
+            "foundation",
+            "fit",
+            &wide,
+            "--branches",
+            "2",
+            "--format",
+            "json",
+        ];
+        if refine {
+            args.push("--refine");
+        }
+        let text = match finite_or_refused(&args, &[&wide]) {
+            Ok(t) if t.is_empty() => continue,
+            Ok(t) => t,
+            Err(e) => {
+                failures.push(e);
+                continue;
+            }
+        };
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let (mut k_worst, mut eta_worst) = (0.0f64, 0.0f64);
+        for p in v["points"].as_array().unwrap() {
+            let f = |k: &str| p[k].as_f64().unwrap();
+            k_worst = k_worst.max(
+                (f("fitted_storage_modulus") - f("storage_modulus")).abs() / f("storage_modulus"),
+            );
+            eta_worst = eta_worst
+                .max((f("fitted_loss_factor") - f("loss_factor")).abs() / f("loss_factor"));
+        }
+        let reported = &v["worst_relative_error"];
+        for (name, want) in [("storage_modulus", k_worst), ("loss_factor", eta_worst)] {
+            let got = reported[name].as_f64().unwrap();
+            if (got - want).abs() > 1e-9 * want.max(1e-300) {
+                failures.push(format!(
+                    "refine {refine}: {name} reported {got}, the law gives {want}"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The embedded `car` preset with its car repeated `n` times, 20 m apart.
+fn cars(n: usize) -> String {
+    let text = EMBEDDED
+        .iter()
+        .find(|(name, _)| *name == "car")
+        .expect("the car preset is embedded")
+        .1;
+    let (head, rest) = text.split_once("[[vehicles]]").unwrap();
+    let (car, tail) = rest.split_once("[transit]").unwrap();
+    let mut out = head.to_string();
+    for k in 0..n {
+        out.push_str(&format!("[[vehicles]]\noffset = {}.0{car}", 20 * k));
+    }
+    out + "[transit]" + tail
+}
+
+/// The step budget counts what a step costs: eight cars (32 contacts, each
+/// step ≈ 130 of one oscillator's) are refused at once, naming the work and
+/// the flag; one car's steps count ≈ 3.6 each, so a budget between its
+/// steps and its work refuses it, and one above its work runs it.
+#[test]
+fn the_step_budget_counts_what_a_step_costs() {
+    let dir = tempfile::tempdir().unwrap();
+    let eight = write(dir.path(), "eight-cars.toml", &cars(8));
+    check_all(&[case(
+        &["run", "--preset", &eight, "--method", "exact"],
+        &["fast-scheme work", "32 contacts", "2000000", "--max-steps"],
+    )]);
+    let started = Instant::now();
+    let _ = railvib(
+        &["run".into(), "--preset".into(), eight],
+        Duration::from_secs(20),
+    );
+    assert!(
+        started.elapsed() < Duration::from_millis(500),
+        "{:?}",
+        started.elapsed()
+    );
+    let one = write(dir.path(), "one-car.toml", &cars(1));
+    let steps = {
+        let out = ok(&["show", "--preset", &one, "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert!(v["derived"]["step_cost"].as_f64().unwrap() > 2.0, "{out}");
+        v["derived"]["steps"].as_u64().unwrap()
+    };
+    let between = (2 * steps).to_string();
+    check_all(&[case(
+        &[
+            "run",
+            "--preset",
+            &one,
+            "--method",
+            "exact",
+            "--max-steps",
+            &between,
+        ],
+        &["fast-scheme work", &between],
+    )]);
+    let above = (5 * steps).to_string();
+    ok(&[
+        "run",
+        "--preset",
+        &one,
+        "--method",
+        "exact",
+        "--max-steps",
+        &above,
+    ]);
+}
+
+/// The default preset's text with the table `[name]` (and its keys)
+/// replaced by `name = array` before the first table.
+fn as_positional(name: &str, array: &str) -> String {
+    let text = preset_text();
+    let mut out = Vec::new();
+    let mut skipping = false;
+    for line in text.lines() {
+        if line.trim() == format!("[{name}]") {
+            skipping = true;
+            continue;
+        }
+        if skipping && line.starts_with('[') {
+            skipping = false;
+        }
+        if !skipping {
+            out.push(line.to_string());
+        }
+    }
+    let first = out.iter().position(|l| l.starts_with('[')).unwrap();
+    out.insert(first, format!("{name} = {array}"));
+    out.join("\n") + "\n"
+}
+
+/// Schema strictness: a table written as a positional array is refused
+/// naming its key and line (serde would read it field by field and drop
+/// the rest); the speed limit holds while accelerating; a whole-number key
+/// is swept over whole numbers only.
+#[test]
+fn tables_speeds_and_whole_numbers_are_held_to_the_schema() {
+    let dir = tempfile::tempdir().unwrap();
+    let transit = write(
+        dir.path(),
+        "transit.toml",
+        &as_positional("transit", "[1, 2, 3]"),
+    );
+    let beam = write(
+        dir.path(),
+        "beam.toml",
+        &as_positional(
+            "beam",
+            r#"[7850.0, 2.0e11, 76.9e-4, 3060e-8, 21.78, 0.0, "simply-supported", "junk"]"#,
+        ),
+    );
+    // The branch's table and its two keys dropped; an array in [foundation].
+    let header = line_of(preset_text(), "[[foundation.maxwell]]");
+    let maxwell: String = preset_text()
+        .lines()
+        .enumerate()
+        .filter(|(i, _)| !(header - 1..header + 2).contains(i))
+        .map(|(_, l)| format!("{l}\n"))
+        .collect::<String>()
+        .replacen(
+            "[foundation]\n",
+            "[foundation]\nmaxwell = [[1817485.45, 0.005]]\n",
+            1,
+        );
+    let maxwell = write(dir.path(), "maxwell.toml", &maxwell);
+    let modes = ["sweep", "--param", "analysis.modes", "--quiet", "--from"];
+    check_all(&[
+        case(
+            &["show", "--preset", &transit],
+            &["`transit`", "line", "[transit]"],
+        ),
+        case(&["run", "--preset", &beam], &["`beam`", "[beam]"]),
+        case(
+            &["show", "--preset", &maxwell],
+            &["foundation.maxwell[0]", "[[foundation.maxwell]]"],
+        ),
+        case(
+            &[
+                "run",
+                "--set",
+                "transit.speed=9999",
+                "--set",
+                "transit.acceleration=1e9",
+            ],
+            &["transit.acceleration = 1e9", "1e4 m/s"],
+        ),
+        case(
+            &[&modes[..], &["1.5", "--to", "3.5", "--points", "3"]].concat(),
+            &["--from = 1.5", "whole"],
+        ),
+        case(
+            &[&modes[..], &["1", "--to", "4", "--points", "3"]].concat(),
+            &["--points = 3", "2.5", "whole"],
+        ),
+        case(
+            &[
+                &modes[..],
+                &[
+                    "1",
+                    "--to",
+                    "4",
+                    "--points",
+                    "3",
+                    "--param2",
+                    "pi9",
+                    "--from2",
+                    "1e-3",
+                    "--to2",
+                    "1e-2",
+                    "--points2",
+                    "2",
+                ],
+            ]
+            .concat(),
+            &["--points = 3", "whole"],
+        ),
+    ]);
+    // Whole points are swept as ever.
+    ok(&[
+        &modes[..],
+        &["1", "--to", "3", "--points", "3", "--quantity", "modes"],
+    ]
+    .concat());
+}
+
+/// Exit codes and messages: a fault is blamed on its field; an index
+/// beyond a list says so; `--modes` of receptance suggests only what it
+/// takes; `bench --repeat 0` is refused.
+#[test]
+fn faults_are_blamed_on_their_own_field() {
+    let mut cases = Vec::new();
+    for preset in ["car", "bogie"] {
+        cases.push(case(
+            &[
+                "run",
+                "--preset",
+                preset,
+                "--set",
+                "vehicles[0].contact_stiffness=1e30",
+            ],
+            &["vehicles[0].contact_stiffness = 1e30"],
+        ));
+        cases.push(case(
+            &[
+                "run",
+                "--preset",
+                preset,
+                "--set",
+                "vehicles[0].wheel_mass=1e-30",
+            ],
+            &["vehicles[0].wheel_mass = 1e-30"],
+        ));
+    }
+    cases.push(case(
+        &["run", "--set", "foundation.maxwell[5].stiffness=1"],
+        &["foundation.maxwell[5].stiffness", "no item 5", "0 to 0"],
+    ));
+    cases.push(case(
+        &["receptance", "--modes", "0"],
+        &["--modes = 0", "1 to 200"],
+    ));
+    cases.push(case(
+        &["bench", "--repeat", "0"],
+        &["--repeat = 0", "from 1"],
+    ));
+    check_all(&cases);
+    let maxwell = railvib(
+        &[
+            "run".into(),
+            "--set".into(),
+            "foundation.maxwell[5].stiffness=1".into(),
+        ],
+        Duration::from_secs(20),
+    );
+    assert!(!maxwell.stderr.contains("= 5:"), "{}", maxwell.stderr);
+    for args in [["receptance", "--modes", "0"], ["modes", "--modes", "0"]] {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        let out = railvib(&args, Duration::from_secs(20));
+        assert!(!out.stderr.contains("auto"), "{args:?}: {}", out.stderr);
+    }
+}
+
+/// `railvib ARGS` run in `cwd`; (exit code, stdout, stderr).
+fn railvib_at(cwd: &Path, args: &[&str]) -> (Option<i32>, String, String) {
+    let config = tempfile::tempdir().unwrap();
+    let out = Command::cargo_bin("railvib")
+        .unwrap()
+        .env("RAILVIB_CONFIG_DIR", config.path())
+        .current_dir(cwd)
+        .args(args)
+        .timeout(Duration::from_secs(60))
+        .output()
+        .unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A peak of a run's JSON.
+fn peak(json: &str, method: &str, name: &str) -> f64 {
+    let v: serde_json::Value = serde_json::from_str(json).unwrap();
+    v[method][name].as_f64().unwrap()
+}
+
+/// The track, honestly: a profile's `file` is found beside the preset that
+/// names it; a profile is taken relative to its level at x = 0 (a constant
+/// one is a smooth rail, no step at entry), and a contact that still starts
+/// on a step is warned about by name; a vehicle that stops before the span
+/// is said to.
+#[test]
+fn profiles_and_stops_are_what_they_say() {
+    let dir = tempfile::tempdir().unwrap();
+    let sub = dir.path().join("track");
+    std::fs::create_dir(&sub).unwrap();
+    write(&sub, "constant.csv", "x_m,r_m\n-50,0.001\n100,0.001\n");
+    write(
+        &sub,
+        "bump.csv",
+        "x_m,r_m\n-50,0\n-5,0\n-2.5,0.001\n0,0\n100,0\n",
+    );
+    let with_profile = |file: &str| {
+        preset_text().replace(
+            "[analysis]",
+            &format!("[track.irregularity]\nkind = \"profile\"\nfile = \"{file}\"\n\n[analysis]"),
+        )
+    };
+    let preset = write(&sub, "constant.toml", &with_profile("constant.csv"));
+    // Run from another folder: the file is the preset's neighbour.
+    let (code, profiled, stderr) = railvib_at(dir.path(), &["run", "--preset", &preset]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let smooth = ok(&["run"]);
+    for name in ["beam_displacement_peak", "oscillator_acceleration_peak"] {
+        assert_eq!(
+            peak(&profiled, "exact", name),
+            peak(&smooth, "exact", name),
+            "{name}: a constant profile is a smooth rail"
+        );
+    }
+    // A car whose rear axle starts on the bump meets it at t = 0: warned.
+    let car = EMBEDDED
+        .iter()
+        .find(|(n, _)| *n == "car")
+        .unwrap()
+        .1
+        .replace(
+            "[analysis]",
+            &format!(
+                "[track.irregularity]\nkind = \"profile\"\nfile = \"{}\"\n\n[analysis]",
+                sub.join("bump.csv").display()
+            ),
+        );
+    let car = write(&sub, "car.toml", &car);
+    let out = ok(&["run", "--preset", &car, "--method", "exact"]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let warnings = v["warnings"].to_string();
+    assert!(
+        warnings.contains("contact 2 from the front") && warnings.contains("step"),
+        "{warnings}"
+    );
+    // A force braking to a stop 4 m before the span.
+    let force = preset_text()
+        .replace(
+            "[oscillator]",
+            "[[vehicles]]\nkind = \"force\"\nmass = 500.0\noffset = 5.0\n\n[unused]",
+        )
+        .replacen("speed = ", "acceleration = -237.0\nspeed = ", 1);
+    let force: String = {
+        // Drop the [unused] (former [oscillator]) table.
+        let mut out = Vec::new();
+        let mut skip = false;
+        for l in force.lines() {
+            if l.trim() == "[unused]" {
+                skip = true;
+                continue;
+            }
+            if skip && l.starts_with('[') {
+                skip = false;
+            }
+            if !skip {
+                out.push(l);
+            }
+        }
+        out.join("\n") + "\n"
+    };
+    let force = write(dir.path(), "brake.toml", &force);
+    let out = ok(&["run", "--preset", &force]);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("before the span"), "{notes}");
+    assert!(!notes.contains("still on the span"), "{notes}");
+}

@@ -4,12 +4,12 @@
 use serde_json::json;
 
 use super::args::{DataFormat, ReceptanceArgs};
-use super::scenario::resolve;
-use crate::atomic::write_atomically;
+use super::output;
+use super::scenario::resolve_count;
 use crate::error::{Error, Result};
 use crate::modal::{ModalBasis, ReceptancePoint, receptance as compute};
 use crate::model::FoundationLaw;
-use crate::model::limits::MAX_RECEPTANCE_POINTS;
+use crate::model::limits::{MAX_FREQUENCY_HZ, MAX_RECEPTANCE_POINTS};
 use crate::report::{self, Provenance};
 use crate::study::{receptance_study, study_svg};
 
@@ -21,11 +21,11 @@ fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
     if args.log && a <= 0.0 {
         return Err(Error::invalid("--from", a, "a frequency > 0 Hz with --log"));
     }
-    if !(b.is_finite() && b >= a) {
+    if !(b.is_finite() && b >= a && b <= MAX_FREQUENCY_HZ) {
         return Err(Error::invalid(
             "--to",
             b,
-            format!("a frequency ≥ --from ({a} Hz)"),
+            format!("a frequency ≥ --from ({a} Hz), at most {MAX_FREQUENCY_HZ:e} Hz"),
         ));
     }
     if !(1..=MAX_RECEPTANCE_POINTS).contains(&n) || (n == 1 && b > a) {
@@ -53,8 +53,7 @@ fn frequencies(args: &ReceptanceArgs) -> Result<Vec<f64>> {
 
 /// Compute and format.
 pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
-    let modes = args.modes.map(|m| m.to_string());
-    let s = resolve(&args.scenario, modes.as_deref(), None)?;
+    let s = resolve_count(&args.scenario, args.modes)?;
     let l = s.beam.length;
     let place = |flag: &str, v: Option<f64>, default: f64| match v {
         None => Ok(default),
@@ -68,8 +67,18 @@ pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
     let at = place("--at", args.at, 0.5 * l)?;
     let load_at = place("--load-at", args.load_at, at)?;
     let freqs = frequencies(args)?;
+    if let Some(path) = &args.svg {
+        output::check("--svg", path)?;
+    }
     let basis = ModalBasis::of(&s);
     let points = compute(&s, &basis, at, load_at, &freqs);
+    for p in &points {
+        report::require_finite(
+            &format!("receptance at {:e} Hz", p.frequency_hz),
+            p,
+            "the scenario's values are beyond what the modal sum computes in double precision",
+        )?;
+    }
     if let Some(path) = &args.svg {
         let caption = format!(
             "{}: u({} m)/F({} m), {} modes, {} foundation",
@@ -80,13 +89,7 @@ pub fn receptance(args: &ReceptanceArgs) -> Result<String> {
             s.foundation.name()
         );
         let text = study_svg(&receptance_study(&points, &caption, args.log))?;
-        write_atomically(path, &text).map_err(|e| {
-            Error::invalid(
-                "--svg",
-                path.display(),
-                format!("a file path that can be written ({e})"),
-            )
-        })?;
+        output::write("--svg", path, &text)?;
     }
     Ok(match args.format {
         DataFormat::Json => {

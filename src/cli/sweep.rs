@@ -12,11 +12,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::args::{DataFormat, PeakArg, Quantity, SweepArgs};
+use super::output;
 use super::progress::ProgressBar;
 use super::run::options;
 use super::scenario::resolve;
-use crate::atomic::write_atomically;
 use crate::error::{Error, Result};
+use crate::model::hash::sha256_hex;
 use crate::report::{self, Provenance};
 use crate::study::grid::{GridSpec, PeakGrid, grid_peaks};
 use crate::study::heatmap::{MapField, heatmap_svg};
@@ -103,15 +104,32 @@ pub struct SweepDocument<P> {
     pub param2: Option<String>,
     /// The points, in the sweep's order.
     pub points: Vec<P>,
+    /// [`points_checksum`] of the points, set by [`write_json`]: `merge`
+    /// refuses a part whose points do not match it. Absent in the parts of
+    /// builds before it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points_sha256: Option<String>,
 }
 
-/// The one way a sweep's JSON is written.
-pub fn write_json<P: Serialize>(doc: &SweepDocument<P>) -> String {
-    serde_json::to_string_pretty(doc).expect("JSON") + "\n"
+/// The key of a CSV sweep's checksum in its comment line: the SHA-256 of
+/// everything after that line (the header and the rows).
+pub const CSV_CHECKSUM: &str = "body_sha256";
+
+/// The SHA-256 (hex) of `points` as compact JSON, the fields in their
+/// declared order: what a JSON sweep's `points_sha256` holds.
+pub fn points_checksum<P: Serialize>(points: &[P]) -> String {
+    sha256_hex(serde_json::to_string(points).expect("JSON").as_bytes())
+}
+
+/// The one way a sweep's JSON is written, with the checksum of its points.
+pub fn write_json<P: Serialize>(mut doc: SweepDocument<P>) -> String {
+    doc.points_sha256 = Some(points_checksum(&doc.points));
+    serde_json::to_string_pretty(&doc).expect("JSON") + "\n"
 }
 
 /// The one way a sweep's CSV is written: the comment line (build, scenario,
-/// definition, and the shard of a part), then the header and the rows.
+/// definition, the shard of a part and the body's checksum), then the
+/// header and the rows.
 pub fn write_csv(
     provenance: &Provenance,
     def: &SweepDefinition,
@@ -122,6 +140,7 @@ pub fn write_csv(
     if let Some(s) = shard {
         extra.push(("shard", s.to_string()));
     }
+    extra.push((CSV_CHECKSUM, sha256_hex(table.as_bytes())));
     provenance.csv_comment(&extra) + table
 }
 
@@ -175,7 +194,7 @@ impl Output {
     /// of its `table`.
     fn write<P: Serialize>(&self, param2: Option<String>, points: Vec<P>, table: &str) -> String {
         match self.format {
-            DataFormat::Json => write_json(&SweepDocument {
+            DataFormat::Json => write_json(SweepDocument {
                 railvib_version: self.provenance.railvib_version.clone(),
                 scenario_hash: self.provenance.scenario_hash.clone(),
                 sweep: self.def.clone(),
@@ -183,6 +202,7 @@ impl Output {
                 param: self.param.clone(),
                 param2,
                 points,
+                points_sha256: None,
             }),
             DataFormat::Csv => write_csv(&self.provenance, &self.def, self.shard, table),
         }
@@ -220,6 +240,16 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         format: args.format,
     };
     let part = out.shard.unwrap_or(Shard::WHOLE);
+    if let Some(path) = &args.svg {
+        if y.is_some() && !part.is_whole() {
+            return Err(Error::invalid(
+                "--svg",
+                path.display(),
+                "a whole map: `railvib merge --svg FILE` draws the merged parts",
+            ));
+        }
+        output::check("--svg", path)?;
+    }
     let label = match &y {
         Some(y) => format!("map {} × {}", spec.param, y.param),
         None => format!("sweep {}", spec.param),
@@ -240,14 +270,8 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     if let Some(y) = y {
         let grid = GridSpec { x: spec, y };
         let result = grid_peaks(&s, &grid, part, how)?;
+        finite_points(&result.param, &result.points, |p| p.value)?;
         if let Some(path) = &args.svg {
-            if !part.is_whole() {
-                return Err(Error::invalid(
-                    "--svg",
-                    path.display(),
-                    "a whole map: `railvib merge --svg FILE` draws the merged parts",
-                ));
-            }
             write_heatmap(path, &grid, &result, args.map)?;
         }
         let table = grid_csv(&result);
@@ -256,15 +280,34 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     Ok(match args.quantity {
         Quantity::Modes => {
             let result = sweep_modes_shard(&s, &spec, part)?;
+            finite_points(&result.param, &result.points, |p| p.value)?;
             let table = modes_csv(&result.param, &result.points);
             out.write(None, result.points, &table)
         }
         Quantity::Peaks => {
             let result = sweep_peaks_shard(&s, &spec, part, how)?;
+            finite_points(&result.param, &result.points, |p| p.value)?;
             let table = peaks_csv(&result.param, &result.points);
             out.write(None, result.points, &table)
         }
     })
+}
+
+/// Refuse points with a number that is not finite (JSON would print it as
+/// null), naming the point and the field.
+fn finite_points<P: Serialize>(
+    param: &str,
+    points: &[P],
+    value_of: impl Fn(&P) -> f64,
+) -> Result<()> {
+    for p in points {
+        report::require_finite(
+            &format!("the point {param} = {:e}:", value_of(p)),
+            p,
+            "the point's values are beyond what the model computes in double precision",
+        )?;
+    }
+    Ok(())
 }
 
 /// Draw the heat map of a whole map into `path`.
@@ -275,10 +318,7 @@ pub fn write_heatmap(
     peak: PeakArg,
 ) -> Result<()> {
     let svg = heatmap_svg(grid, result, map_field(peak))?;
-    write_atomically(path, &svg).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })
+    output::write("--svg", path, &svg)
 }
 
 fn map_field(arg: PeakArg) -> MapField {

@@ -8,9 +8,11 @@
 //! - `sine`: r = A sin(2π x/λ).
 //! - `profile`: a CSV of `x_m,r_m` rows (x increasing), interpolated by the
 //!   natural cubic spline (r and r′ continuous), held at its end values
-//!   outside its range.
+//!   outside its range, and taken relative to its level at x = 0 (the
+//!   vehicles stand on that level at t = 0: no step at entry).
 //! - `psd`: a profile drawn from a published spectrum (`psd.rs`), sampled
-//!   every λ_min/20 over the stretch the vehicles ride and splined.
+//!   every λ_min/20 over the stretch the vehicles ride and splined, relative
+//!   to its level at x = 0 like a profile.
 
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +20,7 @@ use super::defect::Defect;
 
 use crate::model::named::named_options;
 
+use super::limits::MAX_PROFILE_ROWS;
 use super::psd::{Band, Spectrum, draw};
 
 /// The kinds of irregularity.
@@ -149,14 +152,22 @@ impl Surface {
                     file: irr.file.clone(),
                     expected,
                 };
-                let text = std::fs::read_to_string(&irr.file)
-                    .map_err(|e| refused(format!("a readable CSV file of x_m,r_m rows ({e})")))?;
+                let text = crate::files::read_text(
+                    std::path::Path::new(&irr.file),
+                    crate::files::MAX_DATA_BYTES,
+                )
+                .map_err(|e| {
+                    refused(format!(
+                        "a readable CSV file of x_m,r_m rows, at most {} ({e})",
+                        crate::files::bytes(crate::files::MAX_DATA_BYTES)
+                    ))
+                })?;
                 let (x, r) = parse_profile(&text).map_err(|why| {
                     refused(format!(
                         "a CSV of x_m,r_m rows, x increasing, at least 2 ({why})"
                     ))
                 })?;
-                Surface::spline(x, r)
+                Surface::level_at_entry(x, r)
             }
             IrregularityKind::Psd => {
                 let band = Band {
@@ -166,7 +177,7 @@ impl Surface {
                     max_wavelength: irr.max_wavelength,
                 };
                 let (x, r) = draw(&band, stretch);
-                Surface::spline(x, r)
+                Surface::level_at_entry(x, r)
             }
         })
     }
@@ -183,6 +194,18 @@ impl Surface {
                 .ok()
                 .and_then(|s| s.shortest_wavelength()),
         }
+    }
+
+    /// The spline through the points, taken relative to its level at x = 0
+    /// (where the first vehicle enters the span): the rail there is the
+    /// level the vehicles stand on at t = 0, so the run starts without a
+    /// step (a constant profile is a smooth rail).
+    pub fn level_at_entry(x: Vec<f64>, r: Vec<f64>) -> Surface {
+        let level = Surface::spline(x.clone(), r.clone()).at(0.0).0;
+        if level == 0.0 {
+            return Surface::spline(x, r);
+        }
+        Surface::spline(x, r.into_iter().map(|v| v - level).collect())
     }
 
     /// The natural cubic spline through the points (x increasing, n ≥ 2).
@@ -314,6 +337,9 @@ fn parse_profile(text: &str) -> std::result::Result<(Vec<f64>, Vec<f64>), String
         };
         match (a.parse::<f64>(), b.parse::<f64>()) {
             (Ok(a), Ok(b)) if a.is_finite() && b.is_finite() => {
+                if x.len() == MAX_PROFILE_ROWS {
+                    return Err(format!("more than {MAX_PROFILE_ROWS} rows"));
+                }
                 if x.last().is_some_and(|&p| a <= p) {
                     return Err(format!("line {}: x = {a} does not increase", n + 1));
                 }

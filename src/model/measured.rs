@@ -3,6 +3,7 @@
 //! the conversion of a pad material's modulus to a foundation modulus per
 //! metre of rail (docs/THEORY.md §2.2).
 
+use super::limits::MAX_FIT_ROWS;
 use crate::error::{Error, Result};
 
 /// One measured point.
@@ -81,6 +82,15 @@ pub fn parse_data(text: &str, source: &str) -> Result<Vec<DataPoint>> {
                 "a loss factor ≥ 0",
             ));
         }
+        if points.len() == MAX_FIT_ROWS {
+            return Err(Error::invalid(
+                format!("{source} line {}", index + 1),
+                format!("row {}", MAX_FIT_ROWS + 1),
+                format!(
+                    "at most {MAX_FIT_ROWS} rows of data (the fit's work grows with rows × branches)"
+                ),
+            ));
+        }
         if let Some(prev) = points.last()
             && f <= prev.frequency_hz
         {
@@ -152,12 +162,40 @@ impl PadGeometry {
                 ));
             }
         }
-        Ok(PadGeometry {
+        let pad = PadGeometry {
             length,
             width,
             thickness,
             sleeper_spacing: spacing,
-        })
+        };
+        let factor = pad.factor();
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(Error::invalid(
+                format!("{field} factor"),
+                factor,
+                "lengths whose LENGTH·WIDTH/(THICKNESS·SPACING) is a finite number > 0",
+            ));
+        }
+        Ok(pad)
+    }
+
+    /// The material data as foundation data, each converted modulus
+    /// checked: finite and > 0 (`field` names the pad in the refusal).
+    pub fn apply_checked(&self, data: &[DataPoint], field: &str) -> Result<Vec<DataPoint>> {
+        let out = self.apply(data);
+        for (p, raw) in out.iter().zip(data) {
+            if !(p.storage_modulus.is_finite() && p.storage_modulus > 0.0) {
+                return Err(Error::invalid(
+                    format!("{field} factor"),
+                    self.factor(),
+                    format!(
+                        "a factor that keeps the moduli finite and > 0 (E′ = {:e} Pa at {:e} Hz becomes {:e})",
+                        raw.storage_modulus, raw.frequency_hz, p.storage_modulus
+                    ),
+                ));
+            }
+        }
+        Ok(out)
     }
 
     /// K/E = length · width / (thickness · spacing), 1 (N/m² of foundation per Pa).
