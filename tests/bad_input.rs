@@ -670,25 +670,15 @@ fn a_refused_run_states_the_steps_it_would_need() {
     }
 }
 
-/// The parts of "numerical fault at step N (t = T s)".
-fn step_and_time(message: &str) -> Option<(usize, f64)> {
-    let rest = &message[message.find("step ")? + 5..];
-    let step: usize = rest
-        .split(|c: char| !c.is_ascii_digit())
-        .next()?
-        .parse()
-        .ok()?;
-    let rest = &message[message.find("t = ")? + 4..];
-    let time: f64 = rest.split_whitespace().next()?.parse().ok()?;
-    Some((step, time))
-}
-
-/// Valid but extreme inputs that make the state explode or go non-finite
-/// stop the run with an error naming the step and the time (exit 1, other
-/// failure), in every output format: never NaN or a number on stdout.
+/// Valid but extreme inputs whose state would explode are refused before
+/// any work (exit 2), in every output format: a 1e300 kg oscillator's spring
+/// (k = m ω²) beats against the rail's mass near 1e150 rad/s, which the step
+/// must resolve, so its steps exceed any budget — never "exploding" after
+/// work was spent, never NaN or a number on stdout. (A state that still goes
+/// non-finite is a numerical fault naming the step and time: the next test.)
 #[test]
-fn an_exploding_run_is_stopped_with_step_and_time() {
-    // (analysis.gravity=1e300 is refused up front now: its scales underflow.)
+fn an_extreme_run_is_refused_before_it_explodes() {
+    // (analysis.gravity=1e300 is refused up front too: its scales underflow.)
     for set in ["oscillator.mass=1e300"] {
         for format in ["json", "csv", "text"] {
             let args: Vec<String> = ["run", "--set", set, "--format", format]
@@ -696,13 +686,11 @@ fn an_exploding_run_is_stopped_with_step_and_time() {
                 .map(|s| s.to_string())
                 .collect();
             let out = railvib(&args, Duration::from_secs(20));
-            assert_eq!(out.code, Some(1), "{args:?}: {}", out.stderr);
+            assert_eq!(out.code, Some(2), "{args:?}: {}", out.stderr);
             assert!(out.stdout.is_empty(), "{args:?}: {}", out.stdout);
             assert!(!out.stderr.contains("panicked"), "{}", out.stderr);
-            let (step, time) = step_and_time(&out.stderr)
-                .unwrap_or_else(|| panic!("no step and time in {:?}", out.stderr));
-            assert!(step >= 1, "{}", out.stderr);
-            assert!(time > 0.0 && time <= 1.0 + 1e-9, "{}", out.stderr);
+            assert!(out.stderr.contains("time steps"), "{}", out.stderr);
+            assert!(!out.stderr.contains("exploding"), "{}", out.stderr);
             assert!(out.elapsed < Duration::from_secs(2));
         }
     }

@@ -884,9 +884,14 @@ fn study_mse_speed_is_the_run_error_at_each_speed_on_every_preset() {
     let panels = doc["panels"].as_array().expect("panels");
     assert_eq!(panels.len(), 2);
     let presets = json(&["presets", "--format", "json"]);
-    let embedded = presets.as_array().unwrap().len();
+    // Every preset but the two whose wheels lift over defects.
+    let embedded = presets.as_array().unwrap().len() - 2;
     let beam = panels[0]["series"].as_array().unwrap();
     assert_eq!(beam.len(), embedded);
+    assert!(
+        beam.iter()
+            .all(|s| s["label"] != "wheel-flat" && s["label"] != "dipped-joint")
+    );
     // The moving force has no oscillator acceleration.
     assert_eq!(panels[1]["series"].as_array().unwrap().len(), embedded - 1);
     let pu = beam

@@ -332,3 +332,72 @@ fn wheel_settings_that_do_not_fit_are_refused_by_name() {
         .to_string();
     assert!(m.contains("scheme") && m.contains("hertz"), "{m}");
 }
+
+/// A rigid wheel (no contact stiffness) rides the rail and adds its mass to
+/// the rail's inertia at the contact. One mode of a simply supported rail on
+/// a Winkler bed, a 500 kg wheel under a 1 kg body on a 25 N/m spring,
+/// braked to rest at mid-span: the rail then rings at
+/// ω² = ω_1²/(1 + m_w φ_1(L/2)²), ω_1² = (EI (π/L)⁴ + K_0)/ρA, φ_1² = 2/(ρA L)
+/// (the point mass on the modal oscillator), 25 % below ω_1 here; and the
+/// wheel's force on the rail swings about its weight (m_s + m_w) g.
+#[test]
+fn a_rigid_wheel_adds_its_mass_to_the_rail() {
+    let mut s = load_preset("uic60-soft").expect("preset");
+    s.oscillator = None;
+    s.foundation.maxwell.clear();
+    s.analysis.modes = 1;
+    s.analysis.tail = 1.0;
+    s.vehicles = vec![VehicleEntry {
+        kind: ModelKind::Oscillator,
+        mass: 1.0,
+        frequency: 5.0,
+        wheel_mass: 500.0,
+        ..VehicleEntry::default()
+    }];
+    let l = s.beam.length;
+    s.transit.speed = 10.0;
+    s.transit.acceleration = -100.0 / l; // stops at x = v²/(2|a|) = L/2
+    let result = run(&s);
+    let h = result.history.as_ref().unwrap();
+    let (time, load) = loads(h);
+    let rho_a = s.beam.density * s.beam.area;
+    let ei = s.beam.youngs_modulus * s.beam.second_moment;
+    let w1 = ((ei * (PI / l).powi(4) + s.foundation.equilibrium_modulus) / rho_a).sqrt();
+    let phi2 = 2.0 / (rho_a * l);
+    let expected = w1 / (1.0 + 500.0 * phi2).sqrt();
+    let stop = 2.0 * (l / 2.0) / 10.0;
+    let weight = 501.0 * G;
+    let mut crossings = Vec::new();
+    for j in 1..time.len() {
+        let (f0, f1) = (load[j - 1] - weight, load[j] - weight);
+        if time[j - 1] > stop + 0.01 && f0 * f1 < 0.0 {
+            crossings.push(time[j - 1] + (time[j] - time[j - 1]) * f0 / (f0 - f1));
+        }
+    }
+    assert!(crossings.len() > 20, "{} crossings", crossings.len());
+    let measured = PI * (crossings.len() - 1) as f64 / (crossings.last().unwrap() - crossings[0]);
+    eprintln!("rings at {measured:.3} rad/s: with the wheel's mass {expected:.3}, without {w1:.3}");
+    assert!(
+        (measured - expected).abs() < 2e-3 * expected,
+        "{measured} against {expected}"
+    );
+}
+
+/// A rigid wheel is the stiff limit of the wheel on a spring: the bogie's
+/// mid-span peak on contact springs of 1e11 and 1e12 N/m comes within
+/// 1e-3 and then 3e-4 of the rigid one (6.2e-4 and 2.0e-4 measured), at
+/// least twice closer for the stiffer spring.
+#[test]
+fn a_rigid_wheel_is_the_stiff_spring_limit() {
+    let peak = |k: f64| {
+        let mut s = load_preset("bogie").unwrap();
+        s.vehicles[0].contact_stiffness = k;
+        s.analysis.max_step = Some(2e-5);
+        run(&s).peaks.midspan_displacement_peak
+    };
+    let rigid = peak(0.0);
+    let (a, b) = (peak(1e11), peak(1e12));
+    let (ea, eb) = ((a - rigid).abs() / rigid, (b - rigid).abs() / rigid);
+    eprintln!("rigid {rigid:e}; 1e11: {ea:.2e} off, 1e12: {eb:.2e} off");
+    assert!(ea < 1e-3 && eb < 3e-4 && 2.0 * eb < ea, "{ea:e}, {eb:e}");
+}

@@ -323,14 +323,14 @@ impl<'a> FastStepper<'a> {
     fn rigid_node_shapes(&mut self, t: f64, h: f64, contact: &[bool]) {
         let m = self.m;
         let model = self.model;
-        for c in 0..model.contacts.len() {
+        for (c, &on) in contact.iter().enumerate() {
             if self.rigid[c].is_none() {
                 continue;
             }
             for (l, tl) in [t, t + 0.5 * h, t + h].into_iter().enumerate() {
                 self.surface_acc[c][l] = model.irregularity_acceleration(c, tl);
                 let out = &mut self.ddphi[(c * 3 + l) * m..(c * 3 + l + 1) * m];
-                if !contact[c] {
+                if !on {
                     out.fill(0.0);
                     continue;
                 }

@@ -117,7 +117,7 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
         let acc: Vec<f64> = acc.to_vec();
         for (j, at, coeffs) in NODES {
             work.compute(&(&block * (at * h)));
-            for r in 0..b {
+            for (r, a_r) in acc.iter().enumerate() {
                 for c in 0..b {
                     let e = unscaled(&work.phi[0], r, c);
                     if j == 2 {
@@ -126,7 +126,7 @@ fn mode_ops(model: &DynamicModel, h: f64) -> ModeOps {
                         if r < 2 {
                             ops.e_half[(i * 2 + r) * b + c] = e;
                         }
-                        ops.e_half_acc[i * b + c] += acc[r] * e;
+                        ops.e_half_acc[i * b + c] += a_r * e;
                     }
                 }
             }

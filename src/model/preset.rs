@@ -181,6 +181,15 @@ pub fn to_toml(scenario: &Scenario) -> String {
                 out.push('\n');
             }
         }
+        if section == "vehicles"
+            && key == "wheel_mass"
+            && let Some(contact) = scenario
+                .vehicles
+                .get(index)
+                .and_then(|v| v.contact_description())
+        {
+            out.push_str(&format!("# contact: {contact}\n"));
+        }
     }
     out
 }

@@ -1,6 +1,10 @@
-//! The MSE error of the peaks against the speed, on every shipped preset:
-//! 100·(MSE/exact − 1) of the beam displacement peak and of the oscillator
-//! acceleration peak, speeds 10 … 100 m/s (docs/THEORY.md §7).
+//! The MSE error of the peaks against the speed, on every shipped preset
+//! whose wheels stay on the rail on linear contacts over a rail without
+//! local defects (the impact presets, `wheel-flat` and `dipped-joint`,
+//! answer another question, and at 10 m/s their impacts alone would cost
+//! more than the rest of the study): 100·(MSE/exact − 1) of the beam
+//! displacement peak and of the oscillator acceleration peak, speeds
+//! 10 … 100 m/s (docs/THEORY.md §7).
 
 use super::figure::{LineStyle, Panel, Series, Study};
 use super::sweep::{PointRuns, SweepControl, SweepSpec, sweep_peaks};
@@ -13,6 +17,11 @@ use crate::model::preset::{EMBEDDED, load_preset};
 pub const NAME: &str = "mse-speed";
 /// Speeds swept, m/s, and their number.
 pub const SPEEDS: (f64, f64, usize) = (10.0, 100.0, 19);
+
+/// A rail without local defects under wheels on linear contacts.
+pub fn smooth_and_linear(s: &crate::model::Scenario) -> bool {
+    s.track.defects.is_empty() && s.vehicles.iter().all(|v| v.contact.is_linear())
+}
 
 /// The study: one series per preset in each panel.
 pub fn mse_against_speed(
@@ -35,6 +44,9 @@ pub fn mse_against_speed(
             p(k, EMBEDDED.len());
         }
         let s = load_preset(name)?;
+        if !smooth_and_linear(&s) {
+            continue;
+        }
         let how = PointRuns::both(options, max_total_steps, SweepControl::default());
         let sweep = sweep_peaks(&s, &spec, how)?;
         let error =

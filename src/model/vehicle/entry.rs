@@ -147,6 +147,21 @@ impl VehicleEntry {
         }
     }
 
+    /// Which contact its wheels meet the rail by, in words (None without wheels).
+    pub fn contact_description(&self) -> Option<&'static str> {
+        (self.wheel_mass > 0.0).then(|| match self.contact {
+            ContactLaw::Hertz => {
+                "the Hertz law F = C_H δ^1.5 (hertz_constant): the wheels may lift"
+            }
+            ContactLaw::Linear if self.contact_stiffness > 0.0 => {
+                "a linear spring (contact_stiffness) that holds the wheels on the rail"
+            }
+            ContactLaw::Linear => {
+                "rigid: the wheels ride the rail, their mass added to its (no contact_stiffness)"
+            }
+        })
+    }
+
     /// Wheel settings that do not fit together: `(field, what is allowed)`
     /// of the first one.
     pub fn check_wheels(&self) -> Option<(&'static str, String)> {
