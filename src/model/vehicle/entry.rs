@@ -149,7 +149,7 @@ impl VehicleEntry {
 
     /// Which contact its wheels meet the rail by, in words (None without wheels).
     pub fn contact_description(&self) -> Option<&'static str> {
-        (self.wheel_mass > 0.0).then(|| match self.contact {
+        (self.wheel_mass > 0.0).then_some(match self.contact {
             ContactLaw::Hertz => {
                 "the Hertz law F = C_H δ^1.5 (hertz_constant): the wheels may lift"
             }
