@@ -14,8 +14,12 @@ const G: f64 = 9.81;
 const C_H: f64 = 1.0e11;
 
 fn run(s: &Scenario) -> RunResult {
+    run_on(s, Scheme::Fast)
+}
+
+fn run_on(s: &Scenario, scheme: Scheme) -> RunResult {
     let options = RunOptions {
-        scheme: Scheme::Fast,
+        scheme,
         keep_history: true,
         max_steps: 100_000_000,
         ..RunOptions::default()
@@ -357,9 +361,6 @@ fn a_rigid_wheel_adds_its_mass_to_the_rail() {
     let l = s.beam.length;
     s.transit.speed = 10.0;
     s.transit.acceleration = -100.0 / l; // stops at x = v²/(2|a|) = L/2
-    let result = run(&s);
-    let h = result.history.as_ref().unwrap();
-    let (time, load) = loads(h);
     let rho_a = s.beam.density * s.beam.area;
     let ei = s.beam.youngs_modulus * s.beam.second_moment;
     let w1 = ((ei * (PI / l).powi(4) + s.foundation.equilibrium_modulus) / rho_a).sqrt();
@@ -367,20 +368,64 @@ fn a_rigid_wheel_adds_its_mass_to_the_rail() {
     let expected = w1 / (1.0 + 500.0 * phi2).sqrt();
     let stop = 2.0 * (l / 2.0) / 10.0;
     let weight = 501.0 * G;
-    let mut crossings = Vec::new();
-    for j in 1..time.len() {
-        let (f0, f1) = (load[j - 1] - weight, load[j] - weight);
-        if time[j - 1] > stop + 0.01 && f0 * f1 < 0.0 {
-            crossings.push(time[j - 1] + (time[j] - time[j - 1]) * f0 / (f0 - f1));
+    for scheme in [Scheme::Fast, Scheme::Reference] {
+        let result = run_on(&s, scheme);
+        let h = result.history.as_ref().unwrap();
+        let (time, load) = loads(h);
+        let mut crossings = Vec::new();
+        for j in 1..time.len() {
+            let (f0, f1) = (load[j - 1] - weight, load[j] - weight);
+            if time[j - 1] > stop + 0.01 && f0 * f1 < 0.0 {
+                crossings.push(time[j - 1] + (time[j] - time[j - 1]) * f0 / (f0 - f1));
+            }
         }
+        assert!(
+            crossings.len() > 20,
+            "{scheme:?}: {} crossings",
+            crossings.len()
+        );
+        let span = crossings.last().unwrap() - crossings[0];
+        let measured = PI * (crossings.len() - 1) as f64 / span;
+        eprintln!(
+            "{scheme:?}: rings at {measured:.3} rad/s: with the wheel's mass {expected:.3}, without {w1:.3}"
+        );
+        assert!(
+            (measured - expected).abs() < 2e-3 * expected,
+            "{scheme:?}: {measured} against {expected}"
+        );
     }
-    assert!(crossings.len() > 20, "{} crossings", crossings.len());
-    let measured = PI * (crossings.len() - 1) as f64 / (crossings.last().unwrap() - crossings[0]);
-    eprintln!("rings at {measured:.3} rad/s: with the wheel's mass {expected:.3}, without {w1:.3}");
-    assert!(
-        (measured - expected).abs() < 2e-3 * expected,
-        "{measured} against {expected}"
+}
+
+/// The two schemes carry a rigid wheel's mass by different algebra (the
+/// fast scheme's node forces as unknowns, the paper's scheme's modal mass
+/// matrix I + Ψ M_w Ψᵀ by Woodbury): on the bogie with rigid wheels at a
+/// 1e-4 s step their peaks agree within 1e-5 and their contact forces within
+/// 1e-4 (1.4e-7, 2.4e-6 and 3.4e-5 measured).
+#[test]
+fn both_schemes_carry_a_rigid_wheel_alike() {
+    let mut s = load_preset("bogie").unwrap();
+    s.vehicles[0].contact_stiffness = 0.0;
+    s.analysis.max_step = Some(1e-4);
+    let (a, b) = (run_on(&s, Scheme::Fast), run_on(&s, Scheme::Reference));
+    let rel = |x: f64, y: f64| (x - y).abs() / x.abs();
+    let (pa, pb) = (&a.peaks, &b.peaks);
+    let beam = rel(pa.beam_displacement_peak, pb.beam_displacement_peak);
+    let mid = rel(pa.midspan_displacement_peak, pb.midspan_displacement_peak);
+    let acc = rel(
+        pa.oscillator_acceleration_peak.unwrap(),
+        pb.oscillator_acceleration_peak.unwrap(),
     );
+    let (va, vb) = (&a.vehicles[0], &b.vehicles[0]);
+    let force = rel(va.contact_force_min.unwrap(), vb.contact_force_min.unwrap()).max(rel(
+        va.contact_force_max.unwrap(),
+        vb.contact_force_max.unwrap(),
+    ));
+    eprintln!("beam {beam:.1e}, mid-span {mid:.1e}, body {acc:.1e}, forces {force:.1e}");
+    assert!(
+        beam < 1e-5 && mid < 1e-5 && acc < 1e-5,
+        "{beam:e} {mid:e} {acc:e}"
+    );
+    assert!(force < 1e-4, "{force:e}");
 }
 
 /// A rigid wheel is the stiff limit of the wheel on a spring: the bogie's

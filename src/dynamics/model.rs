@@ -72,7 +72,7 @@ pub struct Spring {
     /// (`stiffness` its secant at the static load, `damping` 0).
     pub hertz: Option<f64>,
     /// Some(m_w): a rigid wheel under it rides the rail (w = u + r), and the
-    /// rail feels F + m_w (g − ü_c − r̈) (docs/THEORY.md §4.4).
+    /// rail feels F + m_w (g − ü_c − r̈) (docs/THEORY.md §4.4, both schemes).
     pub rigid_wheel: Option<f64>,
     /// Its place among the owning vehicle's springs.
     pub local: usize,

@@ -48,6 +48,13 @@ struct Forms {
     /// its constant part −k r − c ṙ (the irregularity, docs/THEORY.md §4.1).
     force: DMatrix<f64>,
     force_const: Vec<f64>,
+    /// The rigid wheels' (contact, m_w), and the workspace of their mass on
+    /// the rail: Ψ = [φ_c] (mode × wheel), S = M_w⁻¹ + ΨᵀΨ, Ψᵀ R.
+    wheels: Vec<(usize, f64)>,
+    psi: DMatrix<f64>,
+    inner: DMatrix<f64>,
+    projected: DMatrix<f64>,
+    projected_f: DVector<f64>,
 }
 
 /// The paper's scheme on the dense system.
@@ -109,6 +116,13 @@ impl<'a> ReferenceStepper<'a> {
             }
         }
         let form = || DMatrix::zeros(springs, n);
+        let wheels: Vec<(usize, f64)> = model
+            .contacts
+            .iter()
+            .enumerate()
+            .filter_map(|(c, cm)| cm.spring.as_ref()?.rigid_wheel.map(|mw| (c, mw)))
+            .collect();
+        let nw = wheels.len();
         ReferenceStepper {
             model,
             layout: Layout {
@@ -125,6 +139,11 @@ impl<'a> ReferenceStepper<'a> {
                 udd_const: vec![0.0; springs],
                 force: form(),
                 force_const: vec![0.0; springs],
+                wheels,
+                psi: DMatrix::zeros(m, nw),
+                inner: DMatrix::zeros(nw, nw),
+                projected: DMatrix::zeros(nw, n),
+                projected_f: DVector::zeros(nw),
             },
             n,
             z,
@@ -175,6 +194,7 @@ fn assemble(
     rail_forms(&at, forms);
     spring_forms(&at, forms);
     modal_rows(&at, forms, d, f);
+    wheel_mass_on_the_rail(&at, forms, d, f);
     acceleration_forms(&at, forms, d, f);
     vehicle_rows(&at, forms, d, f);
     // Similarity scaling D̃ = S D S⁻¹, f̃ = S f.
@@ -295,6 +315,71 @@ fn modal_rows(at: &At, forms: &Forms, d: &mut DMatrix<f64>, f: &mut DVector<f64>
                 None => f[qd] += phi * cm.load,
             }
         }
+    }
+}
+
+/// The rigid wheels on the span (docs/THEORY.md §4.4): each adds
+/// m_w (g − r̈_c − ü_c) to its contact's force on the rail, ü_c = φ_cᵀq̈ + κ_cᵀz
+/// (κ_c: 2ẋφ′ on q̇, ẋ²φ″ + ẍφ′ on q), so the modal rows q̈ = R z + f become
+/// (I + Ψ M_w Ψᵀ) q̈ = (R − Ψ M_w κ) z + f + Ψ M_w (g − r̈), solved by
+/// M⁻¹ = I − Ψ (M_w⁻¹ + ΨᵀΨ)⁻¹ Ψᵀ (a wheels × wheels solve).
+fn wheel_mass_on_the_rail(at: &At, forms: &mut Forms, d: &mut DMatrix<f64>, f: &mut DVector<f64>) {
+    if forms.wheels.is_empty() {
+        return;
+    }
+    let (layout, model, t) = (at.layout, at.model, at.t);
+    let mb = layout.mode_base;
+    let (speed, accel) = (model.speed(t), model.acceleration(t));
+    let (m, n, nw) = (model.basis.len(), d.ncols(), forms.wheels.len());
+    forms.psi.fill(0.0);
+    forms.inner.fill(0.0);
+    for (w, &(c, mw)) in forms.wheels.iter().enumerate() {
+        // Off the span the wheel rides rigid ground: no mass on the rail
+        // (its row of S stays 1, its column of Ψ 0).
+        forms.inner[(w, w)] = 1.0;
+        if !at.contact[c] {
+            continue;
+        }
+        forms.inner[(w, w)] = 1.0 / mw;
+        let load = mw * (model.gravity - model.irregularity_acceleration(c, t));
+        let shapes = &at.shapes[c];
+        for (i, sh) in shapes.iter().enumerate() {
+            let qd = mb + 2 * i + 1;
+            forms.psi[(i, w)] = sh.phi;
+            f[qd] += sh.phi * load;
+            for (j, sj) in shapes.iter().enumerate() {
+                d[(qd, mb + 2 * j + 1)] -= mw * sh.phi * 2.0 * speed * sj.slope;
+                d[(qd, mb + 2 * j)] -=
+                    mw * sh.phi * (speed * speed * sj.curvature + accel * sj.slope);
+            }
+        }
+    }
+    for a in 0..nw {
+        for b in 0..nw {
+            forms.inner[(a, b)] += (0..m)
+                .map(|i| forms.psi[(i, a)] * forms.psi[(i, b)])
+                .sum::<f64>();
+        }
+        for col in 0..n {
+            forms.projected[(a, col)] = (0..m)
+                .map(|i| forms.psi[(i, a)] * d[(mb + 2 * i + 1, col)])
+                .sum();
+        }
+        forms.projected_f[a] = (0..m).map(|i| forms.psi[(i, a)] * f[mb + 2 * i + 1]).sum();
+    }
+    // R −= Ψ S⁻¹ Ψᵀ R and f likewise (S is a few wheels across).
+    let lu = forms.inner.clone().lu();
+    let (Some(x), Some(xf)) = (lu.solve(&forms.projected), lu.solve(&forms.projected_f)) else {
+        return;
+    };
+    for i in 0..m {
+        let row = mb + 2 * i + 1;
+        for col in 0..n {
+            d[(row, col)] -= (0..nw)
+                .map(|a| forms.psi[(i, a)] * x[(a, col)])
+                .sum::<f64>();
+        }
+        f[row] -= (0..nw).map(|a| forms.psi[(i, a)] * xf[a]).sum::<f64>();
     }
 }
 
@@ -539,13 +624,43 @@ impl Stepper for ReferenceStepper<'_> {
             }
             f
         };
+        // A rigid wheel's force on the rail: F_s + m_w (g − r̈ − ü_c), q̈ from
+        // the last step's D(t) z + f (at rest before the first step).
+        let (accel, ready) = (model.acceleration(t), self.end_at.is_some());
+        let rail_force = |c: usize| -> f64 {
+            let spring = spring_force(c);
+            let Some(mw) = model.contacts[c]
+                .spring
+                .as_ref()
+                .and_then(|s| s.rigid_wheel)
+            else {
+                return spring;
+            };
+            let mut udd = 0.0;
+            if contact[c] {
+                for (i, sh) in self.shapes[c].iter().enumerate() {
+                    let row = layout.mode_base + 2 * i + 1;
+                    let qdd = if ready {
+                        let d = &self.d_end_saved;
+                        (0..self.n).map(|k| d[(row, k)] * self.z[k]).sum::<f64>() + self.f_end[row]
+                    } else {
+                        0.0
+                    };
+                    udd += sh.phi * qdd
+                        + 2.0 * speed * sh.slope * qd(i)
+                        + (speed * speed * sh.curvature + accel * sh.slope) * out.q[i];
+                }
+            }
+            spring + mw * (model.gravity - model.irregularity_acceleration(c, t) - udd)
+        };
         for c in 0..model.contacts.len() {
+            let load = rail_force(c);
             out.contacts[c] = ContactSample {
                 position: model.position(c, t),
                 in_contact: contact[c],
                 displacement: rail[c % 64].0,
-                force: if contact[c] { spring_force(c) } else { 0.0 },
-                load: spring_force(c),
+                force: if contact[c] { load } else { 0.0 },
+                load,
             };
         }
         for (v, sys) in model.vehicles.iter().enumerate() {

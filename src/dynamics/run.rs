@@ -127,16 +127,6 @@ pub fn simulate(
             ),
         ));
     }
-    if options.scheme == Scheme::Reference && model.has_rigid_wheels() {
-        return Err(Error::invalid(
-            "scheme",
-            "reference",
-            format!(
-                "fast with wheels riding the rail rigidly ({} = 0 or omitted with a wheel mass): the paper's scheme steps wheels on contact springs only",
-                crate::model::fields::ENTRY_CONTACT_STIFFNESS.path
-            ),
-        ));
-    }
     let mut stepper: Box<dyn Stepper + '_> = match options.scheme {
         Scheme::Reference => Box::new(ReferenceStepper::new(model)),
         Scheme::Fast => Box::new(FastStepper::new(model)),
