@@ -93,54 +93,59 @@ fn a_wheel_dropped_onto_rigid_ground_falls_freely_and_lands_by_the_energy_balanc
         position: -0.9,
         ..Defect::default()
     });
-    let result = run(&s);
-    let h = result.history.as_ref().expect("history");
-    let (time, load) = loads(h);
     let w = (mw + ms) * G;
     let d0 = (w / C_H).powf(2.0 / 3.0);
     let a = w / mw;
     let t_fall = (2.0 * (depth - d0) / a).sqrt();
     let v = a * t_fall;
     let f_peak = C_H * impact_compression(mw, v, w).powf(1.5);
-    let lift = load
-        .iter()
-        .position(|f| *f == 0.0)
-        .expect("the wheel lifts");
-    let land = lift
-        + load[lift..]
-            .iter()
-            .position(|f| *f > 0.0)
-            .expect("it lands");
     let t_drop = 0.1 / speed;
-    assert!(
-        (time[lift] - t_drop).abs() < 2e-5,
-        "lifts at {}",
-        time[lift]
-    );
-    let flight = time[land] - time[lift];
-    let impact = load[land..]
-        .iter()
-        .take_while(|f| **f > 0.0)
-        .fold(0.0f64, |m, f| m.max(*f));
-    eprintln!(
-        "flight {flight:.6} s (free fall {t_fall:.6} s), impact {impact:.1} N (energy {f_peak:.1} N), static {w:.1} N"
-    );
-    assert!(
-        (flight - t_fall).abs() < 3e-5,
-        "flight {flight} s, free fall {t_fall} s"
-    );
-    assert!(
-        (impact - f_peak).abs() < 5e-3 * f_peak,
-        "impact {impact} N, energy {f_peak} N"
-    );
-    // Off the span, the run's per-wheel figures (on-span, like every peak)
-    // do not count it: what they count (the wheel still bouncing) is later.
-    if let Some([t, x]) = result.vehicles[0].wheels[0].first_lift_off {
+    // Measured: 1e-6 (fast scheme, a landing's step taken as 8 substeps)
+    // and 2.7e-5 (the paper's scheme, second order, at the same 1e-5 s step).
+    for (scheme, tolerance) in [(Scheme::Fast, 1e-3), (Scheme::Reference, 1e-3)] {
+        let result = run_on(&s, scheme);
+        let h = result.history.as_ref().expect("history");
+        let (time, load) = loads(h);
+        let lift = load
+            .iter()
+            .position(|f| *f == 0.0)
+            .expect("the wheel lifts");
+        let land = lift
+            + load[lift..]
+                .iter()
+                .position(|f| *f > 0.0)
+                .expect("it lands");
         assert!(
-            x >= 0.0 && t > time[land],
-            "{:?}",
-            result.vehicles[0].wheels[0]
+            (time[lift] - t_drop).abs() < 2e-5,
+            "lifts at {}",
+            time[lift]
         );
+        let flight = time[land] - time[lift];
+        let impact = load[land..]
+            .iter()
+            .take_while(|f| **f > 0.0)
+            .fold(0.0f64, |m, f| m.max(*f));
+        eprintln!(
+            "{scheme:?}: flight {flight:.6} s (free fall {t_fall:.6} s), impact {impact:.1} N (energy {f_peak:.1} N), static {w:.1} N"
+        );
+        assert!(
+            (flight - t_fall).abs() < 3e-5,
+            "flight {flight} s, free fall {t_fall} s"
+        );
+        assert!(
+            (impact - f_peak).abs() < tolerance * f_peak,
+            "{scheme:?}: impact {impact} N, energy {f_peak} N"
+        );
+        // Off the span, the run's per-wheel figures (on-span, like every
+        // peak) do not count it: what they count (the wheel still bouncing)
+        // is later.
+        if let Some([t, x]) = result.vehicles[0].wheels[0].first_lift_off {
+            assert!(
+                x >= 0.0 && t > time[land],
+                "{:?}",
+                result.vehicles[0].wheels[0]
+            );
+        }
     }
 }
 
@@ -198,36 +203,38 @@ fn small_vibrations_on_the_hertz_law_ring_at_its_tangent_stiffness() {
         position: -0.95,
         ..Defect::default()
     });
-    let result = run(&s);
-    let h = result.history.as_ref().unwrap();
-    let (time, load) = loads(h);
     let w = (ms + mw) * G;
     let kh = 1.5 * C_H.powf(2.0 / 3.0) * w.cbrt();
     let k = ms * omega * omega;
     let (a, b, c) = (ms * mw, -(k * mw + (k + kh) * ms), k * kh);
     let upper = ((-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a)).sqrt();
-    // Zero crossings of F − W between the step and the span, interpolated.
-    let (start, end) = (0.05 / speed + 1e-3, 1.0 / speed - 1e-3);
-    let mut crossings = Vec::new();
-    for j in 1..time.len() {
-        let (t0, t1) = (time[j - 1], time[j]);
-        let (f0, f1) = (load[j - 1] - w, load[j] - w);
-        if t0 > start && t1 < end && f0 * f1 < 0.0 {
-            crossings.push(t0 + (t1 - t0) * f0 / (f0 - f1));
+    for scheme in [Scheme::Fast, Scheme::Reference] {
+        let result = run_on(&s, scheme);
+        let h = result.history.as_ref().unwrap();
+        let (time, load) = loads(h);
+        // Zero crossings of F − W between the step and the span, interpolated.
+        let (start, end) = (0.05 / speed + 1e-3, 1.0 / speed - 1e-3);
+        let mut crossings = Vec::new();
+        for j in 1..time.len() {
+            let (t0, t1) = (time[j - 1], time[j]);
+            let (f0, f1) = (load[j - 1] - w, load[j] - w);
+            if t0 > start && t1 < end && f0 * f1 < 0.0 {
+                crossings.push(t0 + (t1 - t0) * f0 / (f0 - f1));
+            }
         }
+        assert!(crossings.len() > 50, "{} crossings", crossings.len());
+        let span = crossings.last().unwrap() - crossings[0];
+        let measured = PI * (crossings.len() - 1) as f64 / span;
+        let swing = load.iter().map(|f| (f - w).abs()).fold(0.0, f64::max);
+        eprintln!(
+            "{scheme:?}: rings at {measured:.3} rad/s, tangent quarter car {upper:.3} rad/s; swing {swing:.2} N of {w:.0} N"
+        );
+        assert!(
+            (measured - upper).abs() < 1e-3 * upper,
+            "{scheme:?}: {measured} against {upper} rad/s"
+        );
+        assert!(result.vehicles[0].wheels.iter().all(|w| w.lift_offs == 0));
     }
-    assert!(crossings.len() > 50, "{} crossings", crossings.len());
-    let span = crossings.last().unwrap() - crossings[0];
-    let measured = PI * (crossings.len() - 1) as f64 / span;
-    let swing = load.iter().map(|f| (f - w).abs()).fold(0.0, f64::max);
-    eprintln!(
-        "rings at {measured:.3} rad/s, tangent quarter car {upper:.3} rad/s; swing {swing:.2} N of {w:.0} N"
-    );
-    assert!(
-        (measured - upper).abs() < 1e-3 * upper,
-        "{measured} against {upper} rad/s"
-    );
-    assert!(result.vehicles[0].wheels.iter().all(|w| w.lift_offs == 0));
 }
 
 /// A 50 mm flat on a 0.46 m wheel at 10 m/s strikes every 2πR/v = 0.289 s
@@ -285,8 +292,7 @@ fn a_wheel_flat_strikes_once_a_revolution() {
 
 /// Settings that do not fit together are refused naming the field: the
 /// Hertz law without a wheel, a flat on a moving force or on an axle the
-/// vehicle does not have, a flat longer than its wheel's circumference,
-/// and the paper's scheme (linear contacts only) with a Hertz wheel.
+/// vehicle does not have, a flat longer than its wheel's circumference.
 #[test]
 fn wheel_settings_that_do_not_fit_are_refused_by_name() {
     let refused = |s: &Scenario| s.validate().expect_err("refused").to_string();
@@ -326,15 +332,6 @@ fn wheel_settings_that_do_not_fit_are_refused_by_name() {
         m.contains("track.defects[0].vehicle") && m.contains("moving force"),
         "{m}"
     );
-    let s = wheel_on(4000.0, 8.0, 500.0, 0.0);
-    let options = RunOptions {
-        scheme: Scheme::Reference,
-        ..RunOptions::default()
-    };
-    let m = run_scenario(&s, Methods::Exact, &options, Control::default())
-        .expect_err("the paper's scheme refuses Hertz wheels")
-        .to_string();
-    assert!(m.contains("scheme") && m.contains("hertz"), "{m}");
 }
 
 /// A rigid wheel (no contact stiffness) rides the rail and adds its mass to

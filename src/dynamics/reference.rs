@@ -80,6 +80,12 @@ pub struct ReferenceStepper<'a> {
     w: DVector<f64>,
     pivots: Vec<usize>,
     shapes: Vec<Vec<ShapeValues>>,
+    /// The Hertz contacts: (contact, spring number, C_H, secant k), and the
+    /// remainder N = C_H max(δ,0)^{3/2} − k δ of each at the last step's end.
+    hertz: Vec<(usize, usize, f64, f64)>,
+    remainder: Vec<f64>,
+    /// Shapes for the Hertz inputs.
+    input_shapes: Vec<ShapeValues>,
 }
 
 impl<'a> ReferenceStepper<'a> {
@@ -116,6 +122,15 @@ impl<'a> ReferenceStepper<'a> {
             }
         }
         let form = || DMatrix::zeros(springs, n);
+        let hertz = model
+            .contacts
+            .iter()
+            .enumerate()
+            .filter_map(|(c, cm)| {
+                let s = cm.spring.as_ref()?;
+                Some((c, spring[c]?, s.hertz?, s.stiffness))
+            })
+            .collect();
         let wheels: Vec<(usize, f64)> = model
             .contacts
             .iter()
@@ -162,7 +177,73 @@ impl<'a> ReferenceStepper<'a> {
             w: DVector::zeros(n),
             pivots: vec![0; n],
             shapes: vec![vec![ShapeValues::default(); m]; model.contacts.len()],
+            hertz,
+            remainder: Vec::new(),
+            input_shapes: vec![ShapeValues::default(); m],
         }
+    }
+
+    /// f̃ (scaled) of a unit force added to spring `s` of contact `c` at t,
+    /// through the same paths as its spring's constant part in `assemble`:
+    /// the modal rows, then each vehicle's own rows (−a/m) and −P ü.
+    fn unit_input(
+        &mut self,
+        (t, contact): (f64, &[bool]),
+        c: usize,
+        s: usize,
+        out: &mut DVector<f64>,
+    ) {
+        let (layout, model) = (&self.layout, self.model);
+        out.fill(0.0);
+        let mb = layout.mode_base;
+        if contact[c] {
+            model
+                .basis
+                .eval_into(model.position(c, t), &mut self.input_shapes);
+            for (i, sh) in self.input_shapes.iter().enumerate() {
+                out[mb + 2 * i + 1] = sh.phi;
+            }
+        }
+        // ü under every spring on the span from these modal accelerations.
+        let mut udd = vec![0.0; layout.spring.iter().flatten().count()];
+        for (cp, sp) in springs_on_span(layout, contact) {
+            model
+                .basis
+                .eval_into(model.position(cp, t), &mut self.input_shapes);
+            udd[sp] = self
+                .input_shapes
+                .iter()
+                .enumerate()
+                .map(|(i, sh)| sh.phi * out[mb + 2 * i + 1])
+                .sum();
+        }
+        for (v, sys) in model.vehicles.iter().enumerate() {
+            let base = layout.vehicle_base[v];
+            for r in 0..sys.dofs {
+                let row_v = base + sys.dofs + r;
+                let inv_m = 1.0 / sys.mass[r];
+                for (local, &cp) in sys.springs.iter().enumerate() {
+                    let sp = layout.spring[cp].expect("a spring");
+                    let a = model.contacts[cp].spring.as_ref().expect("a spring").attach[r];
+                    let unit = if sp == s { 1.0 } else { 0.0 };
+                    out[row_v] -= a * inv_m * unit + sys.follow[(r, local)] * udd[sp];
+                }
+            }
+        }
+        for (e, sc) in out.as_mut_slice().iter_mut().zip(&layout.scale) {
+            *e *= sc;
+        }
+    }
+
+    /// δ of Hertz spring `s` (secant k) from the scaled state `z`, with the
+    /// forms of the last assembly.
+    fn compression(&self, z: &DVector<f64>, s: usize, k: f64) -> f64 {
+        let forms = &self.forms;
+        let f: f64 = (0..self.n)
+            .map(|col| forms.force[(s, col)] * z[col] / self.layout.scale[col])
+            .sum::<f64>()
+            + forms.force_const[s];
+        f / k
     }
 }
 
@@ -485,6 +566,92 @@ fn sparse_product(out: &mut DMatrix<f64>, a: f64, x: &DMatrix<f64>, s: &DMatrix<
     }
 }
 
+impl ReferenceStepper<'_> {
+    /// The step's solve with Hertz contacts: each contact's force is its
+    /// secant spring (in D) plus the remainder N(δ) = C_H max(δ,0)^{3/2} − k δ,
+    /// an input through b (`unit_input`) taken like f: rhs gains Γ0 b_n N_n,
+    /// and z_{n+1} = z_lin + G N_{n+1}, G = system⁻¹ Γ1 b_{n+1}, with N_{n+1}
+    /// solved by Newton on the contacts' compressions (docs/THEORY.md §4.3).
+    fn hertz_solve(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
+        let nh = self.hertz.len();
+        let n = self.n;
+        if self.remainder.len() != nh {
+            self.remainder = vec![0.0; nh];
+        }
+        let [_, phi1, phi2] = &self.phi.phi[..] else {
+            unreachable!("the workspace holds φ0, φ1, φ2")
+        };
+        let (phi1, phi2) = (phi1.clone(), phi2.clone());
+        let mut b = DVector::zeros(n);
+        let mut start = DVector::zeros(n);
+        let hertz = self.hertz.clone();
+        for (k, &(c, s, _, _)) in hertz.iter().enumerate() {
+            self.unit_input((t, contact), c, s, &mut b);
+            start.axpy(self.remainder[k], &b, 1.0);
+        }
+        // rhs += Γ0 b_n N_n, Γ0 = h(φ1 − φ2).
+        self.rhs.gemv(h, &phi1, &start, 1.0);
+        self.rhs.gemv(-h, &phi2, &start, 1.0);
+        let mut block = DMatrix::zeros(n, 1 + nh);
+        block.set_column(0, &self.rhs);
+        for (k, &(c, s, _, _)) in hertz.iter().enumerate() {
+            self.unit_input((t + h, contact), c, s, &mut b);
+            let mut col = DVector::zeros(n);
+            col.gemv(h, &phi2, &b, 0.0);
+            block.set_column(1 + k, &col);
+        }
+        let Some(x) = self.system.clone().lu().solve(&block) else {
+            return false;
+        };
+        let z_lin = x.column(0).into_owned();
+        // δ_k = δ_lin,k + Σ_j E_kj N_j.
+        let delta_lin: Vec<f64> = hertz
+            .iter()
+            .map(|&(_, s, _, k)| self.compression(&z_lin, s, k))
+            .collect();
+        let mut e = DMatrix::zeros(nh, nh);
+        for (j, _) in hertz.iter().enumerate() {
+            let g = x.column(1 + j).into_owned();
+            for (i, &(_, s, _, k)) in hertz.iter().enumerate() {
+                e[(i, j)] = self.compression(&g, s, k) - self.forms.force_const[s] / k;
+            }
+        }
+        let mut nvec = DVector::from_column_slice(&self.remainder);
+        let scale = hertz.iter().map(|&(_, _, _, k)| k).fold(0.0, f64::max) * 1e-12;
+        let mut converged = false;
+        for _ in 0..60 {
+            let delta = DVector::from_fn(nh, |i, _| delta_lin[i] + (e.row(i) * &nvec)[0]);
+            let mut jac = DMatrix::identity(nh, nh);
+            let mut res = DVector::zeros(nh);
+            for (i, &(_, _, ch, k)) in hertz.iter().enumerate() {
+                let (f, df) = crate::model::vehicle::hertz_force(ch, delta[i]);
+                res[i] = nvec[i] - (f - k * delta[i]);
+                for j in 0..nh {
+                    jac[(i, j)] -= (df - k) * e[(i, j)];
+                }
+            }
+            let Some(step) = jac.lu().solve(&res) else {
+                return false;
+            };
+            nvec -= &step;
+            if step.amax() <= scale.max(1e-12 * nvec.amax()) {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return false;
+        }
+        let mut z = z_lin;
+        for j in 0..nh {
+            z.axpy(nvec[j], &x.column(1 + j), 1.0);
+        }
+        self.z = z;
+        self.remainder.copy_from_slice(nvec.as_slice());
+        true
+    }
+}
+
 impl Stepper for ReferenceStepper<'_> {
     fn step(&mut self, t: f64, h: f64, contact: &[bool]) -> bool {
         let (l, m, fm, sh) = (&self.layout, self.model, &mut self.forms, &mut self.shapes);
@@ -541,6 +708,9 @@ impl Stepper for ReferenceStepper<'_> {
         sparse_product(&mut self.system, -h, phi2, &self.d_end);
         for i in 0..self.n {
             self.system[(i, i)] += 1.0;
+        }
+        if !self.hertz.is_empty() {
+            return self.hertz_solve(t, h, contact);
         }
         if !solve_in_place(&mut self.system, &mut self.rhs, &mut self.pivots) {
             return false;
@@ -629,6 +799,14 @@ impl Stepper for ReferenceStepper<'_> {
         let (accel, ready) = (model.acceleration(t), self.end_at.is_some());
         let rail_force = |c: usize| -> f64 {
             let spring = spring_force(c);
+            if let Some(ch) = model.contacts[c].spring.as_ref().and_then(|s| s.hertz) {
+                let k = model.contacts[c]
+                    .spring
+                    .as_ref()
+                    .expect("a spring")
+                    .stiffness;
+                return crate::model::vehicle::hertz_force(ch, spring / k).0;
+            }
             let Some(mw) = model.contacts[c]
                 .spring
                 .as_ref()

@@ -117,16 +117,6 @@ pub fn simulate(
             cap: options.max_steps.to_string(),
         });
     }
-    if options.scheme == Scheme::Reference && model.has_hertz() {
-        return Err(Error::invalid(
-            "scheme",
-            "reference",
-            format!(
-                "fast with a vehicle on Hertz contacts ({} = hertz): the paper's scheme steps linear contacts only",
-                crate::model::fields::ENTRY_CONTACT.path
-            ),
-        ));
-    }
     let mut stepper: Box<dyn Stepper + '_> = match options.scheme {
         Scheme::Reference => Box::new(ReferenceStepper::new(model)),
         Scheme::Fast => Box::new(FastStepper::new(model)),
