@@ -82,10 +82,28 @@ pub fn plan_grid_with(
     max_steps: usize,
 ) -> Result<TimeGrid> {
     let dt = match scheme {
-        Scheme::Reference => rule_step(scenario),
+        Scheme::Reference => reference_step(scenario, basis),
         Scheme::Fast => accuracy_step(scenario, basis, scenario.analysis.rtol),
     };
     grid_of(scenario, dt, max_steps)
+}
+
+/// The paper's scheme's step: its rule, and with wheels on the Hertz law
+/// no longer than a quarter of the fast scheme's tolerance step, which
+/// resolves the contacts' beating (the law's remainder is an input the
+/// exponential does not integrate, to second order: a step of the paper's
+/// rule flies through the impacts).
+fn reference_step(scenario: &Scenario, basis: &ModalBasis) -> f64 {
+    let rule = rule_step(scenario);
+    if scenario
+        .vehicles
+        .iter()
+        .any(|v| !v.contact.is_linear() && v.wheel_mass > 0.0)
+    {
+        rule.min(0.25 * accuracy_step(scenario, basis, scenario.analysis.rtol))
+    } else {
+        rule
+    }
 }
 
 /// The time grid of a run with `options`, refused when beyond its step
@@ -93,7 +111,10 @@ pub fn plan_grid_with(
 /// the count is.
 pub fn plan_grid(scenario: &Scenario, options: &RunOptions) -> Result<TimeGrid> {
     match options.scheme {
-        Scheme::Reference => grid_of(scenario, rule_step(scenario), options.max_steps),
+        Scheme::Reference => {
+            let basis = ModalBasis::of(scenario);
+            plan_grid_with(scenario, Scheme::Reference, &basis, options.max_steps)
+        }
         Scheme::Fast => {
             check_count(scenario, longest_fast_step(scenario), options.max_steps)?;
             let basis = ModalBasis::of(scenario);
