@@ -58,6 +58,21 @@ fn loads(h: &History) -> (&[f64], Vec<f64>) {
     )
 }
 
+/// The angular frequency of a force ringing about `level` within `window`
+/// (s): π per half period between its interpolated crossings, at least `fewest`.
+fn ringing(time: &[f64], load: &[f64], level: f64, window: (f64, f64), fewest: usize) -> f64 {
+    let mut crossings = Vec::new();
+    for j in 1..time.len() {
+        let (t0, t1) = (time[j - 1], time[j]);
+        let (f0, f1) = (load[j - 1] - level, load[j] - level);
+        if t0 > window.0 && t1 < window.1 && f0 * f1 < 0.0 {
+            crossings.push(t0 + (t1 - t0) * f0 / (f0 - f1));
+        }
+    }
+    assert!(crossings.len() > fewest, "{} crossings", crossings.len());
+    PI * (crossings.len() - 1) as f64 / (crossings.last().unwrap() - crossings[0])
+}
+
 /// The compression δ at the bottom of an impact at speed v of a mass m
 /// pressed on by a constant force W: m v²/2 + W δ = (2/5) C_H δ^{5/2}
 /// (the work of the Hertz force), by bisection.
@@ -212,19 +227,9 @@ fn small_vibrations_on_the_hertz_law_ring_at_its_tangent_stiffness() {
         let result = run_on(&s, scheme);
         let h = result.history.as_ref().unwrap();
         let (time, load) = loads(h);
-        // Zero crossings of F − W between the step and the span, interpolated.
-        let (start, end) = (0.05 / speed + 1e-3, 1.0 / speed - 1e-3);
-        let mut crossings = Vec::new();
-        for j in 1..time.len() {
-            let (t0, t1) = (time[j - 1], time[j]);
-            let (f0, f1) = (load[j - 1] - w, load[j] - w);
-            if t0 > start && t1 < end && f0 * f1 < 0.0 {
-                crossings.push(t0 + (t1 - t0) * f0 / (f0 - f1));
-            }
-        }
-        assert!(crossings.len() > 50, "{} crossings", crossings.len());
-        let span = crossings.last().unwrap() - crossings[0];
-        let measured = PI * (crossings.len() - 1) as f64 / span;
+        // Between the step and the span.
+        let window = (0.05 / speed + 1e-3, 1.0 / speed - 1e-3);
+        let measured = ringing(time, &load, w, window, 50);
         let swing = load.iter().map(|f| (f - w).abs()).fold(0.0, f64::max);
         eprintln!(
             "{scheme:?}: rings at {measured:.3} rad/s, tangent quarter car {upper:.3} rad/s; swing {swing:.2} N of {w:.0} N"
@@ -369,20 +374,7 @@ fn a_rigid_wheel_adds_its_mass_to_the_rail() {
         let result = run_on(&s, scheme);
         let h = result.history.as_ref().unwrap();
         let (time, load) = loads(h);
-        let mut crossings = Vec::new();
-        for j in 1..time.len() {
-            let (f0, f1) = (load[j - 1] - weight, load[j] - weight);
-            if time[j - 1] > stop + 0.01 && f0 * f1 < 0.0 {
-                crossings.push(time[j - 1] + (time[j] - time[j - 1]) * f0 / (f0 - f1));
-            }
-        }
-        assert!(
-            crossings.len() > 20,
-            "{scheme:?}: {} crossings",
-            crossings.len()
-        );
-        let span = crossings.last().unwrap() - crossings[0];
-        let measured = PI * (crossings.len() - 1) as f64 / span;
+        let measured = ringing(time, &load, weight, (stop + 0.01, f64::INFINITY), 20);
         eprintln!(
             "{scheme:?}: rings at {measured:.3} rad/s: with the wheel's mass {expected:.3}, without {w1:.3}"
         );

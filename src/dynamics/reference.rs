@@ -578,28 +578,30 @@ impl ReferenceStepper<'_> {
         if self.remainder.len() != nh {
             self.remainder = vec![0.0; nh];
         }
-        let [_, phi1, phi2] = &self.phi.phi[..] else {
-            unreachable!("the workspace holds φ0, φ1, φ2")
-        };
-        let (phi1, phi2) = (phi1.clone(), phi2.clone());
+        // The inputs first (they need the shapes' scratch), then the rule's
+        // φ's: Σ b_n N_n at t_n and each b_{n+1} at t_{n+1}.
         let mut b = DVector::zeros(n);
         let mut start = DVector::zeros(n);
-        let hertz = self.hertz.clone();
+        let mut ends = DMatrix::zeros(n, nh);
+        let hertz = std::mem::take(&mut self.hertz);
         for (k, &(c, s, _, _)) in hertz.iter().enumerate() {
             self.unit_input((t, contact), c, s, &mut b);
             start.axpy(self.remainder[k], &b, 1.0);
+            self.unit_input((t + h, contact), c, s, &mut b);
+            ends.set_column(k, &b);
         }
+        self.hertz = hertz;
+        let hertz = &self.hertz;
+        let [_, phi1, phi2] = &self.phi.phi[..] else {
+            unreachable!("the workspace holds φ0, φ1, φ2")
+        };
         // rhs += Γ0 b_n N_n, Γ0 = h(φ1 − φ2).
-        self.rhs.gemv(h, &phi1, &start, 1.0);
-        self.rhs.gemv(-h, &phi2, &start, 1.0);
+        self.rhs.gemv(h, phi1, &start, 1.0);
+        self.rhs.gemv(-h, phi2, &start, 1.0);
         let mut block = DMatrix::zeros(n, 1 + nh);
         block.set_column(0, &self.rhs);
-        for (k, &(c, s, _, _)) in hertz.iter().enumerate() {
-            self.unit_input((t + h, contact), c, s, &mut b);
-            let mut col = DVector::zeros(n);
-            col.gemv(h, &phi2, &b, 0.0);
-            block.set_column(1 + k, &col);
-        }
+        // G's right-hand sides: Γ1 b_{n+1} = h φ2 b_{n+1}.
+        block.columns_mut(1, nh).gemm(h, phi2, &ends, 0.0);
         let Some(x) = self.system.clone().lu().solve(&block) else {
             return false;
         };

@@ -239,14 +239,31 @@ impl Surface {
 
     /// (r, r′) at x: m and m/m.
     pub fn at(&self, x: f64) -> (f64, f64) {
+        let [r, slope, _] = self.values(x);
+        (r, slope)
+    }
+
+    /// (r′, r″) at x: m/m and 1/m (the spline's r″ is linear between its
+    /// points; 0 outside its range, where it is held).
+    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
+        let [_, slope, curvature] = self.values(x);
+        (slope, curvature)
+    }
+
+    /// [r, r′, r″] at x.
+    fn values(&self, x: f64) -> [f64; 3] {
         match self {
-            Surface::Smooth => (0.0, 0.0),
+            Surface::Smooth => [0.0; 3],
             Surface::Sine {
                 amplitude,
                 wavenumber,
             } => {
                 let (s, c) = (wavenumber * x).sin_cos();
-                (amplitude * s, amplitude * wavenumber * c)
+                [
+                    amplitude * s,
+                    amplitude * wavenumber * c,
+                    -amplitude * wavenumber * wavenumber * s,
+                ]
             }
             Surface::Spline {
                 x: xs,
@@ -255,10 +272,10 @@ impl Surface {
             } => {
                 let n = xs.len();
                 if x <= xs[0] {
-                    return (r[0], 0.0);
+                    return [r[0], 0.0, 0.0];
                 }
                 if x >= xs[n - 1] {
-                    return (r[n - 1], 0.0);
+                    return [r[n - 1], 0.0, 0.0];
                 }
                 let j = xs.partition_point(|&v| v <= x).clamp(1, n - 1) - 1;
                 let h = xs[j + 1] - xs[j];
@@ -269,37 +286,7 @@ impl Surface {
                     + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
                 let slope = (r[j + 1] - r[j]) / h
                     + ((1.0 - 3.0 * a * a) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-                (value, slope)
-            }
-        }
-    }
-
-    /// (r′, r″) at x: m/m and 1/m (the spline's r″ is linear between its
-    /// points; 0 outside its range, where it is held).
-    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
-        match self {
-            Surface::Smooth => (0.0, 0.0),
-            Surface::Sine {
-                amplitude,
-                wavenumber,
-            } => {
-                let (s, c) = (wavenumber * x).sin_cos();
-                (
-                    amplitude * wavenumber * c,
-                    -amplitude * wavenumber * wavenumber * s,
-                )
-            }
-            Surface::Spline {
-                x: xs, curvature, ..
-            } => {
-                let n = xs.len();
-                if x <= xs[0] || x >= xs[n - 1] {
-                    return (0.0, 0.0);
-                }
-                let j = xs.partition_point(|&v| v <= x).clamp(1, n - 1) - 1;
-                let h = xs[j + 1] - xs[j];
-                let (a, b) = ((xs[j + 1] - x) / h, (x - xs[j]) / h);
-                (self.at(x).1, a * curvature[j] + b * curvature[j + 1])
+                [value, slope, a * m0 + b * m1]
             }
         }
     }
