@@ -411,22 +411,26 @@ impl DynamicModel {
 
     /// (r, ṙ) under contact `c` at t: the irregularity and its rate
     /// r′(x_c) ẋ_v (docs/THEORY.md §4.1).
-    /// Defects and a wheel flat add their r and r′ (docs/THEORY.md §4.3).
     pub fn irregularity(&self, contact: usize, t: f64) -> (f64, f64) {
         let (x, v, _) = self.transit.motion(t);
-        let at = x - self.contacts[contact].offset;
-        let (mut r, mut slope) = self.surface.at(at);
-        for d in &self.defects {
-            let (dr, ds) = d.at(at);
-            r += dr;
-            slope += ds;
-        }
-        for f in &self.contacts[contact].flats {
-            let (dr, ds) = f.at(at);
-            r += dr;
-            slope += ds;
-        }
+        let [r, slope, _] = self.surface_under(contact, x);
         (r, slope * v)
+    }
+
+    /// [r, r′, r″] under contact `c` with the vehicle at x: the rail's
+    /// surface, its defects and a flat on the contact's wheel (docs/THEORY.md §4.3).
+    fn surface_under(&self, contact: usize, x: f64) -> [f64; 3] {
+        let at = x - self.contacts[contact].offset;
+        let defects = self.defects.iter().map(|d| d.values(at));
+        let flats = self.contacts[contact].flats.iter().map(|f| f.values(at));
+        defects
+            .chain(flats)
+            .fold(self.surface.values(at), |mut sum, v| {
+                for (s, e) in sum.iter_mut().zip(v) {
+                    *s += e;
+                }
+                sum
+            })
     }
 
     /// True when some contact's wheel rides the rail rigidly.
@@ -440,18 +444,7 @@ impl DynamicModel {
     /// not in it: a rigid wheel crosses it without the impulse).
     pub fn irregularity_acceleration(&self, contact: usize, t: f64) -> f64 {
         let (x, v, a) = self.transit.motion(t);
-        let at = x - self.contacts[contact].offset;
-        let (mut slope, mut curvature) = self.surface.slope_and_curvature(at);
-        for d in &self.defects {
-            let (s, k) = d.slope_and_curvature(at);
-            slope += s;
-            curvature += k;
-        }
-        for f in &self.contacts[contact].flats {
-            let (s, k) = f.slope_and_curvature(at);
-            slope += s;
-            curvature += k;
-        }
+        let [_, slope, curvature] = self.surface_under(contact, x);
         curvature * v * v + slope * a
     }
 

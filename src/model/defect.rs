@@ -10,7 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::named::named_options;
-use super::vehicle::{STANDARD_WHEEL_RADIUS, WheelFlat};
+use super::vehicle::{STANDARD_WHEEL_RADIUS, WheelFlat, versed_sine};
 
 /// The most `[[track.defects]]` a scenario may have.
 pub const MAX_DEFECTS: usize = 32;
@@ -104,30 +104,17 @@ impl Defect {
     /// (r, r′) at x under every wheel: m and m/m (0 for a flat, which only
     /// its wheel meets).
     pub fn at(&self, x: f64) -> (f64, f64) {
-        let s = x - self.position;
-        match self.kind {
-            DefectKind::Dip if (0.0..=self.length).contains(&s) => {
-                let k = 2.0 * std::f64::consts::PI / self.length;
-                let (sin, cos) = (k * s).sin_cos();
-                (0.5 * self.depth * (1.0 - cos), 0.5 * self.depth * k * sin)
-            }
-            DefectKind::Dip => (0.0, 0.0),
-            DefectKind::Step => (if s >= 0.0 { self.depth } else { 0.0 }, 0.0),
-            DefectKind::Flat => (0.0, 0.0),
-        }
+        let [r, slope, _] = self.values(x);
+        (r, slope)
     }
 
-    /// (r′, r″) at x under every wheel: m/m and 1/m (a step's is a jump,
-    /// not in it).
-    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
+    /// [r, r′, r″] at x under every wheel (a step's r″ is a jump, not in it).
+    pub fn values(&self, x: f64) -> [f64; 3] {
         let s = x - self.position;
         match self.kind {
-            DefectKind::Dip if (0.0..=self.length).contains(&s) => {
-                let k = 2.0 * std::f64::consts::PI / self.length;
-                let (sin, cos) = (k * s).sin_cos();
-                (0.5 * self.depth * k * sin, 0.5 * self.depth * k * k * cos)
-            }
-            _ => (0.0, 0.0),
+            DefectKind::Dip => versed_sine(self.depth, self.length, s),
+            DefectKind::Step => [if s >= 0.0 { self.depth } else { 0.0 }, 0.0, 0.0],
+            DefectKind::Flat => [0.0; 3],
         }
     }
 

@@ -243,15 +243,9 @@ impl Surface {
         (r, slope)
     }
 
-    /// (r′, r″) at x: m/m and 1/m (the spline's r″ is linear between its
-    /// points; 0 outside its range, where it is held).
-    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
-        let [_, slope, curvature] = self.values(x);
-        (slope, curvature)
-    }
-
-    /// [r, r′, r″] at x.
-    fn values(&self, x: f64) -> [f64; 3] {
+    /// [r, r′, r″] at x (the spline's r″ is linear between its points; r′
+    /// and r″ are 0 outside its range, where it is held).
+    pub fn values(&self, x: f64) -> [f64; 3] {
         match self {
             Surface::Smooth => [0.0; 3],
             Surface::Sine {

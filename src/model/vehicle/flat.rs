@@ -39,27 +39,27 @@ impl WheelFlat {
 
     /// (r, r′) under the wheel when it is at x: m and m/m.
     pub fn at(&self, x: f64) -> (f64, f64) {
+        let [r, slope, _] = self.values(x);
+        (r, slope)
+    }
+
+    /// [r, r′, r″] under the wheel when it is at x.
+    pub fn values(&self, x: f64) -> [f64; 3] {
         let s = (x - self.position).rem_euclid(self.circumference());
-        if s >= self.length {
-            return (0.0, 0.0);
-        }
-        let (d, k) = (self.depth(), 2.0 * std::f64::consts::PI / self.length);
-        let (sin, cos) = (k * s).sin_cos();
-        (0.5 * d * (1.0 - cos), 0.5 * d * k * sin)
+        versed_sine(self.depth(), self.length, s)
     }
 }
 
-impl WheelFlat {
-    /// (r′, r″) under the wheel when it is at x: m/m and 1/m.
-    pub fn slope_and_curvature(&self, x: f64) -> (f64, f64) {
-        let s = (x - self.position).rem_euclid(self.circumference());
-        if s >= self.length {
-            return (0.0, 0.0);
-        }
-        let (d, k) = (self.depth(), 2.0 * std::f64::consts::PI / self.length);
-        let (sin, cos) = (k * s).sin_cos();
-        (0.5 * d * k * sin, 0.5 * d * k * k * cos)
+/// [r, r′, r″] of r = (d/2)(1 − cos(2π s/ℓ)) on 0 ≤ s ≤ ℓ, 0 elsewhere: a
+/// wheel flat's profile and a cosine dip's.
+pub fn versed_sine(depth: f64, length: f64, s: f64) -> [f64; 3] {
+    if !(0.0..=length).contains(&s) {
+        return [0.0; 3];
     }
+    let k = 2.0 * std::f64::consts::PI / length;
+    let (sin, cos) = (k * s).sin_cos();
+    let half = 0.5 * depth;
+    [half * (1.0 - cos), half * k * sin, half * k * k * cos]
 }
 
 #[cfg(test)]

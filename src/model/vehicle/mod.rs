@@ -28,7 +28,7 @@ pub use car::Car;
 pub use contact::{ContactLaw, hertz_force, hertz_secant_stiffness};
 pub use dynamics::{Contact, Coupling, Dof, VehicleDynamics, VehicleModel, check_stands};
 pub use entry::VehicleEntry;
-pub use flat::{STANDARD_WHEEL_RADIUS, WheelFlat};
+pub use flat::{STANDARD_WHEEL_RADIUS, WheelFlat, versed_sine};
 pub use force::Force;
 pub use kind::{ModelKind, VehicleSpec};
 pub use oscillator::Oscillator;
